@@ -1,0 +1,45 @@
+cmake_minimum_required(VERSION 3.25)
+project(asekit VERSION 0.1.0 LANGUAGES C CXX Fortran
+        DESCRIPTION "Aeroservoelastic, rotorcraft and wind-turbine linear models and their analysis")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+option(ASE_WERROR "Treat warnings as errors" OFF)
+option(ASE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(ASE_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(ASE_BUILD_BENCH "Build the Google Benchmark harness" ON)
+
+add_compile_options($<$<COMPILE_LANGUAGE:CXX>:-Wall> $<$<COMPILE_LANGUAGE:CXX>:-Wextra>)
+# GCC 12 reports false -Wrestrict/-Wstringop-overflow warnings inside libstdc++'s string
+# concatenation at -O2 (GCC bug 105329); they would break -Werror builds on Debian 12.
+add_compile_options($<$<COMPILE_LANGUAGE:CXX>:-Wno-restrict> $<$<COMPILE_LANGUAGE:CXX>:-Wno-stringop-overflow>)
+if(ASE_WERROR)
+  add_compile_options($<$<COMPILE_LANGUAGE:CXX>:-Werror>)
+endif()
+if(ASE_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(AseDependencies)
+include(AseHelpers)
+
+add_subdirectory(lib)
+add_subdirectory(tools)
+if(ASE_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(ASE_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+
+include(AseInstall)

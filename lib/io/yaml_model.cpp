@@ -1,0 +1,144 @@
+#include "io/yaml_model.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <map>
+
+#include "core/error.hpp"
+#include "io/atomic_file.hpp"
+#include "io/model_tree.hpp"
+#include "io/number_format.hpp"
+
+namespace ase {
+
+using json = nlohmann::json;
+namespace fs = std::filesystem;
+
+namespace {
+
+void convert(const YAML::Node& node, const std::string& pointer, YamlTree& out, json& dst) {
+  const auto mark = node.Mark();
+  out.marks[pointer] = {mark.line + 1, mark.column + 1};
+  switch (node.Type()) {
+    case YAML::NodeType::Null:
+    case YAML::NodeType::Undefined:
+      dst = nullptr;
+      break;
+    case YAML::NodeType::Scalar:
+      dst = node.Scalar();
+      break;
+    case YAML::NodeType::Sequence: {
+      dst = json::array();
+      size_t i = 0;
+      for (const auto& child : node) {
+        json c;
+        convert(child, pointer + "/" + std::to_string(i++), out, c);
+        dst.push_back(std::move(c));
+      }
+      break;
+    }
+    case YAML::NodeType::Map: {
+      dst = json::object();
+      for (const auto& kv : node) {
+        const std::string key = kv.first.Scalar();
+        json c;
+        convert(kv.second, pointer + "/" + key, out, c);
+        dst[key] = std::move(c);
+      }
+      break;
+    }
+  }
+}
+
+bool is_number_row(const json& j) {
+  if (!j.is_array() || j.empty()) return false;
+  for (const auto& e : j)
+    if (!e.is_number()) return false;
+  return true;
+}
+
+std::string scalar_text(const json& j) {
+  if (j.is_number_float()) return format_double(j.get<double>());
+  if (j.is_number()) return j.dump();
+  if (j.is_boolean()) return j.get<bool>() ? "true" : "false";
+  if (j.is_null()) return "~";
+  return j.get<std::string>();
+}
+
+void emit(const json& j, YAML::Emitter& e) {
+  if (j.is_object()) {
+    e << YAML::BeginMap;
+    for (const auto& [k, v] : j.items()) {
+      e << YAML::Key << k << YAML::Value;
+      emit(v, e);
+    }
+    e << YAML::EndMap;
+  } else if (j.is_array()) {
+    const bool flow = is_number_row(j);
+    if (flow) e << YAML::Flow;
+    e << YAML::BeginSeq;
+    for (const auto& v : j) emit(v, e);
+    e << YAML::EndSeq;
+  } else if (j.is_string()) {
+    // Text that YAML would read as a number, bool or null is quoted so it stays text.
+    const std::string s = j.get<std::string>();
+    double d;
+    const bool ambiguous = parse_double(s, d) || s == "true" || s == "false" || s == "~" ||
+                           s == "null" || s == "yes" || s == "no" || s.empty();
+    if (ambiguous) e << YAML::DoubleQuoted;
+    e << s;
+  } else {
+    e << scalar_text(j);
+  }
+}
+
+}  // namespace
+
+std::string YamlTree::locate(const std::string& pointer) const {
+  // The deepest recorded ancestor of the pointer gives the position.
+  std::string p = pointer;
+  while (true) {
+    auto it = marks.find(p);
+    if (it != marks.end())
+      return "line " + std::to_string(it->second.first) + ", column " + std::to_string(it->second.second);
+    const auto slash = p.rfind('/');
+    if (slash == std::string::npos) return "";
+    p.resize(slash);
+  }
+}
+
+YamlTree load_yaml_tree(const fs::path& path) {
+  if (!fs::exists(path)) throw InputError(path.string() + ": no such file");
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path.string());
+  } catch (const YAML::Exception& e) {
+    throw InputError(path.string() + ": line " + std::to_string(e.mark.line + 1) + ", column " +
+                     std::to_string(e.mark.column + 1) + ": " + e.msg);
+  }
+  YamlTree t;
+  convert(root, "", t, t.tree);
+  return t;
+}
+
+void emit_yaml_tree(const json& tree, std::ostream& out) {
+  YAML::Emitter e;
+  e.SetIndent(2);
+  emit(tree, e);
+  out << e.c_str() << "\n";
+}
+
+AnyModel read_yaml_model(const fs::path& path) {
+  const YamlTree t = load_yaml_tree(path);
+  return tree_to_model(t.tree, TreeSource{path, [&t](const std::string& p) { return t.locate(p); }});
+}
+
+void write_yaml_model(const AnyModel& model, const fs::path& path) {
+  const json tree = model_to_tree(model);
+  write_text_atomically(path, [&](std::ostream& out) {
+    out << "# asekit model file (docs/model-format.md)\n";
+    emit_yaml_tree(tree, out);
+  });
+}
+
+}  // namespace ase

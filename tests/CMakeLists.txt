@@ -1,0 +1,21 @@
+include(GoogleTest)
+set(ASE_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "Folder of the shared reference data (../shared)")
+
+add_library(ase_test_support STATIC support/test_support.cpp)
+target_include_directories(ase_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(ase_test_support PUBLIC asekit_core GTest::gtest)
+
+# One suite per folder, mirroring lib/. Each names the domains it tests.
+ase_test_suite(core DEPS asekit_core)
+ase_test_suite(io DEPS asekit_io)
+ase_test_suite(linalg DEPS asekit_linalg)
+ase_test_suite(analysis DEPS asekit_analysis asekit_io)
+ase_test_suite(periodic DEPS asekit_periodic asekit_io)
+ase_test_suite(structure DEPS asekit_structure asekit_io)
+ase_test_suite(aero DEPS asekit_aero asekit_io)
+ase_test_suite(aeroelastic DEPS asekit_aeroelastic asekit_io)
+ase_test_suite(rotor DEPS asekit_rotor asekit_io)
+ase_test_suite(reduce DEPS asekit_reduce asekit_io)
+ase_test_suite(control DEPS asekit_control asekit_io)
+ase_test_suite(tools DEPS asekit_io)
+ase_test_suite(validation DEPS asekit)

@@ -1,0 +1,62 @@
+#include "support/test_support.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace ase::test {
+
+namespace fs = std::filesystem;
+
+namespace {
+fs::path env_path(const char* name, const fs::path& fallback) {
+  const char* v = std::getenv(name);
+  return v && *v ? fs::path(v) : fallback;
+}
+}  // namespace
+
+fs::path source_dir() { return env_path("ASE_SOURCE_DIR", fs::current_path().parent_path()); }
+
+fs::path shared_data_dir() {
+  return env_path("ASE_SHARED_DIR", source_dir().parent_path() / "shared") / "data";
+}
+
+fs::path bin_dir() { return env_path("ASE_BIN_DIR", source_dir() / "build" / "bin"); }
+
+fs::path temp_dir() {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  std::string name = info ? std::string(info->test_suite_name()) + "." + info->name() : "ase";
+  for (auto& c : name)
+    if (c == '/') c = '_';
+  fs::path dir = fs::temp_directory_path() / ("asekit-test-" + std::to_string(::getpid())) / name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+std::string read_text(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+CommandResult run_tool(const std::string& tool, const std::string& args) {
+  const fs::path dir = temp_dir() / "cmd";
+  fs::create_directories(dir);
+  const fs::path out = dir / "stdout", err = dir / "stderr";
+  const std::string cmd = "'" + (bin_dir() / tool).string() + "' " + args + " >'" + out.string() +
+                          "' 2>'" + err.string() + "' </dev/null";
+  const int status = std::system(cmd.c_str());
+  CommandResult r;
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = read_text(out);
+  r.err = read_text(err);
+  return r;
+}
+
+}  // namespace ase::test

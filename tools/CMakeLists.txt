@@ -1,0 +1,16 @@
+# One thin main per tool: parse, call the library, write files. Binaries land in build/bin/.
+add_library(asekit_toolsupport STATIC support/tool_main.cpp)
+target_include_directories(asekit_toolsupport PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)
+target_link_libraries(asekit_toolsupport PUBLIC asekit_io CLI11::CLI11)
+configure_file(support/version.hpp.in ${PROJECT_BINARY_DIR}/generated/ase_version.hpp @ONLY)
+
+# Each tool names the domains it calls; add a line here with a new tools/ase-NAME.cpp.
+foreach(_tool_line IN ITEMS
+    "ase-export|asekit_io"
+    "ase-modes|asekit_io;asekit_analysis")
+  string(REPLACE "|" ";" _parts "${_tool_line}")
+  list(POP_FRONT _parts _name)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${_name}.cpp)
+    ase_tool(${_name} DEPS ${_parts})
+  endif()
+endforeach()
