@@ -11,6 +11,11 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)  # optional: speeds up rebuilds in several build folders
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
 option(ASE_WERROR "Treat warnings as errors" OFF)
 option(ASE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(ASE_BUILD_TESTS "Build the GoogleTest suites" ON)

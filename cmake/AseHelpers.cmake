@@ -28,7 +28,8 @@ function(ase_tool name)
   set_property(GLOBAL APPEND PROPERTY ASE_TOOLS ${name})
 endfunction()
 
-# ase_test_suite(DOMAIN DEPS ...): tests/DOMAIN/*_test.cpp -> one GoogleTest binary.
+# ase_test_suite(FOLDER DEPS ...): tests/FOLDER/*_test.cpp -> one GoogleTest binary
+# (tests/validation/DOMAIN/ gives ase_test_validation_DOMAIN).
 # Tests run with tests/ as working directory and ASE_SOURCE_DIR / ASE_SHARED_DIR / ASE_BIN_DIR
 # in the environment, so they find bundled models, ../shared/data and the built tools.
 function(ase_test_suite domain)
@@ -37,7 +38,7 @@ function(ase_test_suite domain)
   if(NOT _src)
     return()
   endif()
-  set(_exe ase_test_${domain})
+  string(REPLACE "/" "_" _exe "ase_test_${domain}")
   add_executable(${_exe} ${_src})
   target_link_libraries(${_exe} PRIVATE ${ARG_DEPS} ase_test_support GTest::gtest GTest::gmock GTest::gtest_main)
   gtest_discover_tests(${_exe}
