@@ -28,3 +28,16 @@ ase_test_suite(validation/aeroelastic DEPS asekit_aeroelastic asekit_io)
 ase_test_suite(validation/rotor DEPS asekit_rotor asekit_io)
 ase_test_suite(validation/reduce DEPS asekit_reduce asekit_io)
 ase_test_suite(validation/control DEPS asekit_control asekit_io)
+
+# Every examples/NAME/run.sh runs end to end as a test: `bash run.sh BIN_DIR OUT_DIR`, exit 0
+# required; the script itself checks its results (examples/README.md).
+file(GLOB _examples CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/*/run.sh)
+foreach(_ex IN LISTS _examples)
+  get_filename_component(_dir ${_ex} DIRECTORY)
+  get_filename_component(_name ${_dir} NAME)
+  add_test(NAME example_${_name}
+           COMMAND bash ${_ex} ${CMAKE_BINARY_DIR}/bin ${CMAKE_BINARY_DIR}/examples-out/${_name}
+           WORKING_DIRECTORY ${_dir})
+  set_tests_properties(example_${_name} PROPERTIES
+    ENVIRONMENT "ASE_SOURCE_DIR=${PROJECT_SOURCE_DIR};ASE_SHARED_DIR=${ASE_SHARED_DIR};ASE_QUIET=1")
+endforeach()
