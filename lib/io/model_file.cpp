@@ -5,6 +5,7 @@
 
 #include "core/error.hpp"
 #include "io/json_model.hpp"
+#include "io/openfast_lin.hpp"
 #include "io/yaml_model.hpp"
 
 namespace ase {
@@ -16,6 +17,8 @@ const std::vector<ModelFormat>& model_formats() {
       {"yaml", {".yaml", ".yml"}, "asekit model file (docs/model-format.md)", read_yaml_model,
        write_yaml_model},
       {"json", {".json"}, "metadata and matrices for scripts", read_json_model, write_json_model},
+      {"openfast", {".lin"}, "OpenFAST linearization file (read only)",
+       [](const fs::path& p) { return AnyModel(read_openfast_lin(p)); }, {}},
   };
   return formats;
 }
@@ -50,6 +53,13 @@ AnyModel read_model(const fs::path& path) {
 AnyModel read_models(const std::vector<fs::path>& paths) {
   if (paths.empty()) throw InputError("no model file given");
   if (paths.size() == 1) return read_model(paths.front());
+  const bool all_lin = std::all_of(paths.begin(), paths.end(),
+                                   [](const fs::path& p) { return lower_extension(p) == ".lin"; });
+  if (all_lin) {
+    for (const auto& p : paths)
+      if (!fs::exists(p)) throw InputError(p.string() + ": no such file");
+    return read_openfast_lin_set(paths);
+  }
   throw InputError("several files can only be read together as OpenFAST .lin files of one "
                    "operating point; got " + std::to_string(paths.size()) + " files starting with " +
                    paths.front().string());
