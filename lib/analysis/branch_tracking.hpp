@@ -1,0 +1,36 @@
+#pragma once
+/// @file
+/// Identity of eigenvalue branches between two parameter values: an optimal assignment on a cost
+/// that combines eigenvalue distance and eigenvector correlation (lessons.md item 6: sorting
+/// eigenvalues swaps branches at close and double poles).
+
+#include <vector>
+
+#include "analysis/eigen_decomposition.hpp"
+
+namespace ase {
+
+/// Choices of match_branches().
+struct TrackingOptions {
+  /// Weight of the eigenvector term: cost(i, j) = |mu_j - lambda_i| / s + w (1 - |r_i^H q_j|),
+  /// with s the largest distance within the ambiguous group (so both terms lie in [0, 1]).
+  double correlation_weight = 1.0;
+  /// A pair (i, j) is taken without assignment when j is i's nearest new eigenvalue, i is j's
+  /// nearest old one, and every other candidate of both is more than this factor farther away.
+  double separation_factor = 4.0;
+};
+
+/// For each old eigenvalue i (branch i), the index of the new eigenvalue that continues it:
+/// result[i] = j, a permutation. Clearly separated pairs are matched by distance in O(n^2); the
+/// remaining ambiguous ones (close or coalescing eigenvalues) by an optimal assignment
+/// (solve_assignment) on the combined cost. Eigenvectors are used when both decompositions have
+/// them (unit-norm columns), otherwise distance alone.
+/// @throws DimensionError when the two decompositions have different sizes.
+std::vector<int> match_branches(const EigenDecomposition& previous, const EigenDecomposition& next,
+                                const TrackingOptions& options = {});
+
+/// `d` with its eigenvalues (and eigenvectors) reordered so that entry i continues branch i:
+/// out.values(i) = d.values(order[i]).
+EigenDecomposition reorder(const EigenDecomposition& d, const std::vector<int>& order);
+
+}  // namespace ase

@@ -1,0 +1,293 @@
+#include "analysis/sweep.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <exception>
+#include <mutex>
+#include <numeric>
+#include <thread>
+
+#include "core/error.hpp"
+
+namespace ase {
+
+double Crossing::frequency_hz() const { return omega / (2.0 * M_PI); }
+
+namespace {
+
+/// One evaluated point: decomposition (in branch order once tracked) and its labels.
+struct Point {
+  double p = 0.0;
+  EigenDecomposition d;
+  std::vector<std::string> labels;
+  bool refined = false;
+};
+
+std::vector<std::string> reorder_labels(const std::vector<std::string>& labels,
+                                        const std::vector<int>& order) {
+  if (labels.empty()) return {};
+  std::vector<std::string> out(order.size());
+  for (std::size_t i = 0; i < order.size(); ++i) out[i] = labels[order[i]];
+  return out;
+}
+
+class Engine {
+ public:
+  Engine(const StateMatrixFunction& f, const SweepOptions& o) : f_(f), o_(o) {}
+
+  Point evaluate(double p, bool with_labels) {
+    const Matrix A = f_(p);
+    if (A.rows() != A.cols()) {
+      throw DimensionError("sweep: A(" + std::to_string(p) + ") is " + std::to_string(A.rows()) +
+                           "x" + std::to_string(A.cols()) + ", expected square");
+    }
+    if (n_ >= 0 && A.rows() != n_) {
+      throw DimensionError("sweep: A(" + std::to_string(p) + ") has " + std::to_string(A.rows()) +
+                           " states, the first point had " + std::to_string(n_));
+    }
+    Point pt;
+    pt.p = p;
+    pt.d = eigen_decomposition(A, true);
+    if (with_labels && o_.labeler) {
+      pt.labels = o_.labeler(A, pt.d.values);
+      if (pt.labels.size() != static_cast<std::size_t>(pt.d.values.size())) {
+        throw DimensionError("sweep: the labeler gave " + std::to_string(pt.labels.size()) +
+                             " labels for " + std::to_string(pt.d.values.size()) + " eigenvalues");
+      }
+    }
+    ++evaluations_;
+    return pt;
+  }
+
+  /// Decomposes parameters[begin, end) on the worker threads.
+  std::vector<Point> evaluate_parallel(const std::vector<double>& params, std::size_t begin,
+                                       std::size_t end, int threads) {
+    std::vector<Point> out(end - begin);
+    std::atomic<std::size_t> next{begin};
+    std::exception_ptr error;
+    std::mutex error_mutex;
+    auto work = [&] {
+      while (true) {
+        const std::size_t i = next.fetch_add(1);
+        if (i >= end) return;
+        try {
+          out[i - begin] = evaluate(params[i], true);
+        } catch (...) {
+          std::lock_guard<std::mutex> lock(error_mutex);
+          if (!error) error = std::current_exception();
+          next = end;
+          return;
+        }
+      }
+    };
+    const int count = static_cast<int>(std::min<std::size_t>(threads, end - begin));
+    std::vector<std::thread> pool;
+    for (int t = 1; t < count; ++t) pool.emplace_back(work);
+    work();
+    for (auto& t : pool) t.join();
+    if (error) std::rethrow_exception(error);
+    return out;
+  }
+
+  void start(Point first) {
+    n_ = first.d.values.rows();
+    // Branch numbering: by |Im|, then Im > 0 before Im < 0, then Re.
+    std::vector<int> order(static_cast<std::size_t>(n_));
+    std::iota(order.begin(), order.end(), 0);
+    const auto& v = first.d.values;
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+      const double ia = std::abs(v(a).imag()), ib = std::abs(v(b).imag());
+      if (ia != ib) return ia < ib;
+      if ((v(a).imag() > 0) != (v(b).imag() > 0)) return v(a).imag() > 0;
+      return v(a).real() < v(b).real();
+    });
+    first.d = reorder(first.d, order);
+    first.labels = reorder_labels(first.labels, order);
+    keep(std::move(first));
+  }
+
+  /// Tracks from the last kept point to `right`, refining the interval where identities are
+  /// ambiguous, and records crossings on every final sub-interval.
+  void advance(Point right, int depth) {
+    const Point& left = last_;
+    std::vector<int> direct = match_branches(left.d, right.d, o_.tracking);
+    if (depth < o_.max_refinement_depth && ambiguous(left.d, right.d, direct)) {
+      Point mid = evaluate(midpoint(left.p, right.p), true);
+      mid.refined = true;
+      const std::vector<int> to_mid = match_branches(left.d, mid.d, o_.tracking);
+      EigenDecomposition mid_tracked = reorder(mid.d, to_mid);
+      const std::vector<int> via = match_branches(mid_tracked, right.d, o_.tracking);
+      if (!same_assignment(right.d, direct, via)) {
+        advance(std::move(mid), depth + 1);
+        advance(std::move(right), depth + 1);
+        return;
+      }
+      // Consistent through the midpoint: keep it as a refinement point, stop halving.
+      mid.d = std::move(mid_tracked);
+      mid.labels = reorder_labels(mid.labels, to_mid);
+      settle(std::move(mid));
+      direct = via;
+    }
+    right.labels = reorder_labels(right.labels, direct);
+    right.d = reorder(right.d, direct);
+    settle(std::move(right));
+  }
+
+  SweepResult finish() {
+    SweepResult r;
+    r.parameters = std::move(params_);
+    r.refined = std::move(refined_);
+    r.eigenvalues.resize(static_cast<Eigen::Index>(values_.size()), n_);
+    for (std::size_t k = 0; k < values_.size(); ++k) {
+      r.eigenvalues.row(static_cast<Eigen::Index>(k)) = values_[k].transpose();
+    }
+    if (o_.labeler) r.labels = std::move(labels_);
+    r.crossings = std::move(crossings_);
+    r.evaluations = evaluations_;
+    return r;
+  }
+
+ private:
+  double midpoint(double a, double b) const {
+    if (o_.logarithmic && a * b > 0.0) return std::copysign(std::sqrt(a * b), a);
+    return 0.5 * (a + b);
+  }
+
+  double axis_tol(std::complex<double> z) const {
+    return o_.axis_tolerance * std::max(1.0, std::abs(z));
+  }
+
+  /// Some branch moves more than ambiguity_fraction times its distance to the nearest other
+  /// eigenvalue of the left point (and by more than round-off).
+  bool ambiguous(const EigenDecomposition& left, const EigenDecomposition& right,
+                 const std::vector<int>& order) const {
+    const Eigen::Index n = left.values.size();
+    for (Eigen::Index b = 0; b < n; ++b) {
+      const std::complex<double> z = left.values(b);
+      const double move = std::abs(right.values(order[static_cast<std::size_t>(b)]) - z);
+      if (move <= 1e3 * axis_tol(z)) continue;
+      double separation = std::numeric_limits<double>::infinity();
+      for (Eigen::Index c = 0; c < n; ++c) {
+        if (c != b) separation = std::min(separation, std::abs(left.values(c) - z));
+      }
+      if (move > o_.ambiguity_fraction * separation) return true;
+    }
+    return false;
+  }
+
+  /// Two assignments agree when they pick the same eigenvalue for every branch (identical
+  /// eigenvalues may be interchanged).
+  bool same_assignment(const EigenDecomposition& right, const std::vector<int>& a,
+                       const std::vector<int>& b) const {
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      const auto za = right.values(a[i]), zb = right.values(b[i]);
+      if (a[i] != b[i] && std::abs(za - zb) > 1e3 * axis_tol(za)) return false;
+    }
+    return true;
+  }
+
+  /// `right` is tracked (branch order): look for crossings in (last_, right], then keep it.
+  void settle(Point right) {
+    const Eigen::Index n = right.d.values.size();
+    for (Eigen::Index b = 0; b < n; ++b) {
+      const auto zl = last_.d.values(b), zr = right.d.values(b);
+      const bool l_neg = zl.real() < -axis_tol(zl), l_pos = zl.real() > axis_tol(zl);
+      const bool r_neg = zr.real() < -axis_tol(zr), r_pos = zr.real() > axis_tol(zr);
+      if ((l_neg && r_pos) || (l_pos && r_neg)) bisect(static_cast<int>(b), right);
+    }
+    keep(std::move(right));
+  }
+
+  void bisect(int b, const Point& right) {
+    EigenDecomposition lo = last_.d;
+    double lo_p = last_.p, hi_p = right.p;
+    std::complex<double> lo_z = lo.values(b), hi_z = right.d.values(b);
+    const bool start_negative = lo_z.real() < 0.0;
+    for (int it = 0; it < o_.max_bisections; ++it) {
+      const double scale = std::max({std::abs(lo_p), std::abs(hi_p), 1.0});
+      if (std::abs(hi_p - lo_p) <= o_.crossing_tolerance * scale) break;
+      const double pm = midpoint(lo_p, hi_p);
+      if (pm == lo_p || pm == hi_p) break;
+      Point mid = evaluate(pm, false);
+      const std::vector<int> order = match_branches(lo, mid.d, o_.tracking);
+      EigenDecomposition tracked = reorder(mid.d, order);
+      const std::complex<double> z = tracked.values(b);
+      if ((z.real() < 0.0) == start_negative) {
+        lo = std::move(tracked);
+        lo_p = pm;
+        lo_z = z;
+      } else {
+        hi_p = pm;
+        hi_z = z;
+      }
+    }
+    const double t = lo_z.real() / (lo_z.real() - hi_z.real());
+    const double im = lo_z.imag() + t * (hi_z.imag() - lo_z.imag());
+    // A complex pair crosses together: report it once, by its member with Im >= 0.
+    if (im < 0.0 && std::abs(im) > axis_tol(lo_z)) return;
+    Crossing c;
+    c.branch = b;
+    c.parameter = lo_p + t * (hi_p - lo_p);
+    c.omega = std::abs(im);
+    c.direction = start_negative ? +1 : -1;
+    c.bracket_low = lo_p;
+    c.bracket_high = hi_p;
+    crossings_.push_back(c);
+  }
+
+  void keep(Point pt) {
+    params_.push_back(pt.p);
+    refined_.push_back(pt.refined ? 1 : 0);
+    values_.push_back(pt.d.values);
+    if (o_.labeler) labels_.push_back(std::move(pt.labels));
+    last_ = std::move(pt);
+  }
+
+  const StateMatrixFunction& f_;
+  const SweepOptions& o_;
+  Eigen::Index n_ = -1;
+  std::atomic<std::size_t> evaluations_{0};
+  Point last_;
+  std::vector<double> params_;
+  std::vector<char> refined_;
+  std::vector<ComplexVector> values_;
+  std::vector<std::vector<std::string>> labels_;
+  std::vector<Crossing> crossings_;
+};
+
+}  // namespace
+
+SweepResult sweep_eigenvalues(const StateMatrixFunction& state_matrix,
+                              const std::vector<double>& parameters, const SweepOptions& options) {
+  if (parameters.empty()) throw InputError("sweep: no parameter values");
+  for (std::size_t i = 0; i < parameters.size(); ++i) {
+    if (!std::isfinite(parameters[i])) {
+      throw InputError("sweep: parameter value " + std::to_string(i) + " is not finite");
+    }
+  }
+  const bool increasing = parameters.size() < 2 || parameters[1] > parameters[0];
+  for (std::size_t i = 1; i < parameters.size(); ++i) {
+    if (increasing ? !(parameters[i] > parameters[i - 1]) : !(parameters[i] < parameters[i - 1])) {
+      throw InputError("sweep: parameter values must be strictly monotonic; value " +
+                       std::to_string(i) + " (" + std::to_string(parameters[i]) +
+                       ") breaks the order");
+    }
+  }
+  const int hw = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int threads = options.threads > 0 ? options.threads : hw;
+  Engine engine(state_matrix, options);
+  engine.start(engine.evaluate(parameters[0], true));
+  const std::size_t total = parameters.size();
+  const std::size_t chunk = static_cast<std::size_t>(std::max(2 * threads, 1));
+  for (std::size_t begin = 1; begin < total; begin += chunk) {
+    const std::size_t end = std::min(total, begin + chunk);
+    std::vector<Point> points = engine.evaluate_parallel(parameters, begin, end, threads);
+    for (auto& pt : points) engine.advance(std::move(pt), 0);
+    if (options.progress) options.progress(end, total);
+  }
+  if (total == 1 && options.progress) options.progress(1, 1);
+  return engine.finish();
+}
+
+}  // namespace ase

@@ -1,0 +1,248 @@
+// Sweep engine: ranges, assignment, branch tracking through a constructed crossing, and the
+// root locus against direct closed-loop eigenvalues.
+#include "analysis/sweep.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <numeric>
+#include <random>
+
+#include "analysis/assignment.hpp"
+#include "analysis/gain_loop.hpp"
+#include "analysis/sweep_range.hpp"
+#include "analysis/transmission_zeros.hpp"
+#include "core/error.hpp"
+
+namespace ase {
+namespace {
+
+using ::testing::HasSubstr;
+using cd = std::complex<double>;
+
+template <class F>
+std::string error_of(F&& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "no InputError";
+}
+
+TEST(SweepRange, LinearEndsExactlyOnStop) {
+  const auto v = parse_sweep_range("gain=0:0.1:1", false, "--sweep").values();
+  ASSERT_EQ(v.size(), 11u);
+  EXPECT_EQ(v.front(), 0.0);
+  EXPECT_EQ(v.back(), 1.0);
+  EXPECT_NEAR(v[3], 0.3, 1e-15);
+  const auto down = parse_sweep_range("k=0:-0.5:-2", false, "--sweep");
+  EXPECT_EQ(down.name, "k");
+  EXPECT_EQ(down.values().size(), 5u);
+}
+
+TEST(SweepRange, LogarithmicUsesRatio) {
+  const auto v = parse_sweep_range("gain=1:10:1000", true, "--sweep").values();
+  ASSERT_EQ(v.size(), 4u);
+  EXPECT_NEAR(v[2], 100.0, 1e-12);
+  EXPECT_EQ(v.back(), 1000.0);
+}
+
+TEST(SweepRange, ClearErrors) {
+  EXPECT_THAT(error_of([] { parse_sweep_range("gain=0:0:1", false, "--sweep"); }),
+              HasSubstr("STEP is zero"));
+  EXPECT_THAT(error_of([] { parse_sweep_range("gain=0:-0.1:1", false, "--sweep"); }),
+              HasSubstr("points away from STOP (expected a positive step)"));
+  EXPECT_THAT(error_of([] { parse_sweep_range("gain=1:0.5:100", true, "--sweep"); }),
+              HasSubstr("expected a ratio > 1"));
+  EXPECT_THAT(error_of([] { parse_sweep_range("gain=0:2:100", true, "--sweep"); }),
+              HasSubstr("non-zero and of the same sign"));
+  EXPECT_THAT(error_of([] { parse_sweep_range("gain=0:x:1", false, "--sweep"); }),
+              HasSubstr("STEP 'x' is not a finite number"));
+  EXPECT_THAT(error_of([] { parse_sweep_range("gain=0:1", false, "--sweep"); }),
+              HasSubstr("found 2 field(s)"));
+  EXPECT_THAT(error_of([] { parse_point_count_range("1:100:1", true, "--freq"); }),
+              HasSubstr("N must be an integer >= 2"));
+}
+
+TEST(Assignment, MatchesBruteForce) {
+  std::mt19937 rng(42);
+  std::uniform_real_distribution<double> uni(0.0, 10.0);
+  for (int trial = 0; trial < 20; ++trial) {
+    const int n = 6;
+    Matrix c(n, n);
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j) c(i, j) = uni(rng);
+    std::vector<int> perm(n);
+    std::iota(perm.begin(), perm.end(), 0);
+    double best = 1e300;
+    do {
+      double s = 0;
+      for (int i = 0; i < n; ++i) s += c(i, perm[i]);
+      best = std::min(best, s);
+    } while (std::next_permutation(perm.begin(), perm.end()));
+    const auto p = solve_assignment(c);
+    double got = 0;
+    for (int i = 0; i < n; ++i) got += c(i, p[i]);
+    EXPECT_NEAR(got, best, 1e-12);
+  }
+}
+
+/// Two modal pairs rotated by a fixed orthogonal similarity:
+///   branch a: (p - 1.5) +- 2i    (crosses the imaginary axis at p = 1.5, omega = 2)
+///   branch b: -1 +- (1 + 2p) i   (meets branch a at p = 0.5: both -1 + 2i)
+Matrix crossing_matrix(double p, const Matrix& T) {
+  Matrix D = Matrix::Zero(4, 4);
+  const double sa = p - 1.5, wa = 2.0, sb = -1.0, wb = 1.0 + 2.0 * p;
+  D.block(0, 0, 2, 2) << sa, wa, -wa, sa;
+  D.block(2, 2, 2, 2) << sb, wb, -wb, sb;
+  return T * D * T.transpose();
+}
+
+TEST(Sweep, BranchKeepsIdentityThroughCrossing) {
+  std::mt19937 rng(7);
+  std::normal_distribution<double> g;
+  Matrix R(4, 4);
+  for (int i = 0; i < 16; ++i) R(i) = g(rng);
+  const Matrix T = Eigen::HouseholderQR<Matrix>(R).householderQ();
+  const auto values = parse_sweep_range("p=0:0.07:2", false, "--sweep").values();
+  SweepOptions options;
+  options.threads = 2;
+  const SweepResult r = sweep_eigenvalues([&](double p) { return crossing_matrix(p, T); }, values, options);
+  ASSERT_EQ(r.eigenvalues.cols(), 4);
+  // Branch a (Im > 0) starts at -1.5 + 2i.
+  int a = -1;
+  for (int b = 0; b < 4; ++b)
+    if (std::abs(r.eigenvalues(0, b) - cd(-1.5, 2.0)) < 1e-9) a = b;
+  ASSERT_GE(a, 0);
+  for (std::size_t k = 0; k < r.parameters.size(); ++k) {
+    const double p = r.parameters[k];
+    EXPECT_NEAR(std::abs(r.eigenvalues(static_cast<Eigen::Index>(k), a) - cd(p - 1.5, 2.0)), 0.0, 1e-8)
+        << "p = " << p;
+  }
+  EXPECT_GT(r.parameters.size(), values.size());  // refined near the meeting point
+  ASSERT_EQ(r.crossings.size(), 1u);
+  EXPECT_EQ(r.crossings[0].branch, a);
+  EXPECT_NEAR(r.crossings[0].parameter, 1.5, 1e-8);
+  EXPECT_NEAR(r.crossings[0].omega, 2.0, 1e-8);
+  EXPECT_EQ(r.crossings[0].direction, +1);
+}
+
+TEST(Sweep, ThreadCountDoesNotChangeResult) {
+  std::mt19937 rng(3);
+  std::normal_distribution<double> g;
+  Matrix A0(6, 6), A1(6, 6);
+  for (int i = 0; i < 36; ++i) {
+    A0(i) = g(rng);
+    A1(i) = g(rng);
+  }
+  const auto f = [&](double p) { return Matrix(A0 + p * A1); };
+  const auto values = parse_sweep_range("p=0:0.05:1", false, "--sweep").values();
+  SweepOptions one, two;
+  one.threads = 1;
+  two.threads = 2;
+  const auto r1 = sweep_eigenvalues(f, values, one), r2 = sweep_eigenvalues(f, values, two);
+  ASSERT_EQ(r1.parameters, r2.parameters);
+  EXPECT_EQ((r1.eigenvalues - r2.eigenvalues).cwiseAbs().maxCoeff(), 0.0);
+}
+
+TEST(Sweep, RejectsNonMonotonicParameters) {
+  EXPECT_THROW(sweep_eigenvalues([](double) { return Matrix::Identity(2, 2); }, {0.0, 1.0, 0.5}),
+               InputError);
+  EXPECT_THROW(sweep_eigenvalues([](double) { return Matrix::Identity(2, 2); }, {}), InputError);
+}
+
+/// Two-mass plant, force u at mass 1, position of mass 2 measured (non-collocated), plus an
+/// actuator lag: 5 states.
+StateSpace two_mass_plant() {
+  Matrix A = Matrix::Zero(5, 5), B = Matrix::Zero(5, 1), C = Matrix::Zero(1, 5);
+  const double k = 4.0, c = 0.05, tau = 0.1;
+  A(0, 2) = 1;
+  A(1, 3) = 1;
+  A(2, 0) = -2 * k;
+  A(2, 1) = k;
+  A(2, 2) = -2 * c;
+  A(2, 3) = c;
+  A(3, 0) = k;
+  A(3, 1) = -k;
+  A(3, 2) = c;
+  A(3, 3) = -c;
+  A(2, 4) = 1;
+  A(4, 4) = -1 / tau;
+  B(4, 0) = 1 / tau;
+  C(0, 0) = 1;
+  C(0, 2) = 0.3;
+  return StateSpace::without_disturbances(A, B, C, Matrix::Zero(1, 1));
+}
+
+TEST(RootLocus, EigenvaluesEqualDirectClosedLoop) {
+  const StateSpace plant = two_mass_plant();
+  GainLoop loop;
+  loop.outputs = {"y1"};
+  loop.inputs = {"u1"};
+  loop.K = Matrix::Constant(1, 1, 1.0);
+  const auto values = parse_sweep_range("gain=0:-0.25:-10", false, "--sweep").values();
+  const SweepResult r = sweep_eigenvalues(gain_loop_state_matrix(plant, loop), values);
+  for (std::size_t k = 0; k < r.parameters.size(); k += 7) {
+    const double gain = r.parameters[k];
+    const Matrix Acl = plant.A() + gain * plant.B() * plant.C();
+    const ComplexVector direct = Eigen::EigenSolver<Matrix>(Acl).eigenvalues();
+    ComplexVector got = r.eigenvalues.row(static_cast<Eigen::Index>(k)).transpose();
+    Matrix cost(direct.size(), direct.size());
+    for (int i = 0; i < direct.size(); ++i)
+      for (int j = 0; j < direct.size(); ++j) cost(i, j) = std::abs(direct(i) - got(j));
+    const auto p = solve_assignment(cost);
+    for (int i = 0; i < direct.size(); ++i) {
+      EXPECT_NEAR(cost(i, p[i]), 0.0, 1e-9 * (1 + std::abs(direct(i)))) << "gain " << gain;
+    }
+  }
+  // Continuity: no branch jumps by more than its own neighbourhood between kept points.
+  for (Eigen::Index k = 1; k < r.eigenvalues.rows(); ++k) {
+    EXPECT_LT((r.eigenvalues.row(k) - r.eigenvalues.row(k - 1)).cwiseAbs().maxCoeff(), 1.0);
+  }
+}
+
+TEST(TransmissionZeros, SisoAndSquareMimo) {
+  // G(s) = (s + 2) / ((s + 1)(s + 3)) in controllable canonical form.
+  Matrix A(2, 2), B(2, 1), C(1, 2), D = Matrix::Zero(1, 1);
+  A << 0, 1, -3, -4;
+  B << 0, 1;
+  C << 2, 1;
+  const ComplexVector z = transmission_zeros(A, B, C, D);
+  ASSERT_EQ(z.size(), 1);
+  EXPECT_NEAR(std::abs(z(0) - cd(-2, 0)), 0.0, 1e-12);
+  // Square MIMO with invertible D: zeros are the eigenvalues of A - B D^-1 C.
+  std::mt19937 rng(11);
+  std::normal_distribution<double> g;
+  Matrix A4(4, 4), B4(4, 2), C4(2, 4), D4(2, 2);
+  for (auto* m : {&A4, &B4, &C4, &D4})
+    for (int i = 0; i < m->size(); ++i) (*m)(i) = g(rng);
+  const ComplexVector zz = transmission_zeros(A4, B4, C4, D4);
+  ComplexVector ref = Eigen::EigenSolver<Matrix>(A4 - B4 * D4.inverse() * C4).eigenvalues();
+  ASSERT_EQ(zz.size(), 4);
+  for (int i = 0; i < 4; ++i) {
+    double best = 1e300;
+    for (int j = 0; j < 4; ++j) best = std::min(best, std::abs(zz(i) - ref(j)));
+    EXPECT_LT(best, 1e-9);
+  }
+  // A double integrator with position output has no finite zeros.
+  Matrix Ai(2, 2), Bi(2, 1), Ci(1, 2);
+  Ai << 0, 1, 0, 0;
+  Bi << 0, 1;
+  Ci << 1, 0;
+  EXPECT_EQ(transmission_zeros(Ai, Bi, Ci, Matrix::Zero(1, 1)).size(), 0);
+}
+
+TEST(RootLocus, OpenLoopZerosOfStaticLoop) {
+  const StateSpace plant = two_mass_plant();
+  GainLoop loop{{"y1"}, {"u1"}, Matrix::Constant(1, 1, -2.0), std::nullopt};
+  const StateSpace ol = open_loop(plant, loop);
+  EXPECT_EQ(ol.num_states(), 5);
+  // Zeros do not depend on the gain's magnitude.
+  EXPECT_EQ(transmission_zeros(ol).size(), transmission_zeros(plant).size());
+}
+
+}  // namespace
+}  // namespace ase
