@@ -1,0 +1,215 @@
+#include "structure/modal_analysis.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "core/error.hpp"
+#include "structure/symmetric_eigen.hpp"
+
+extern "C" void dgeev_(const char* jobvl, const char* jobvr, const int* n, double* a,
+                       const int* lda, double* wr, double* wi, double* vl, const int* ldvl,
+                       double* vr, const int* ldvr, double* work, const int* lwork, int* info);
+
+namespace ase::structure {
+namespace {
+
+int field_of(DofKind k) {
+  switch (k) {
+    case DofKind::axial: return 0;
+    case DofKind::lag: case DofKind::lag_slope: return 1;
+    case DofKind::flap: case DofKind::flap_slope: return 2;
+    case DofKind::torsion: return 3;
+  }
+  return 0;
+}
+
+// Kinetic-energy fractions per field from the field-diagonal blocks of M, and the type name.
+void classify(Mode& mode, const SparseMatrix& M, const std::vector<DofKind>& kinds,
+              double threshold) {
+  static const char* names[] = {"axial", "lag", "flap", "torsion"};
+  if (kinds.empty()) {
+    mode.type = "-";
+    return;
+  }
+  std::array<double, 4> e{0, 0, 0, 0};
+  for (int c = 0; c < M.outerSize(); ++c)
+    for (SparseMatrix::InnerIterator it(M, c); it; ++it) {
+      const int fi = field_of(kinds[static_cast<std::size_t>(it.row())]);
+      if (fi != field_of(kinds[static_cast<std::size_t>(c)])) continue;
+      e[static_cast<std::size_t>(fi)] +=
+          std::real(std::conj(mode.shape(it.row())) * it.value() * mode.shape(c));
+    }
+  double sum = 0;
+  for (double& v : e) sum += (v = std::max(v, 0.0));
+  if (sum > 0)
+    for (double& v : e) v /= sum;
+  mode.participation = e;
+  const auto best = std::max_element(e.begin(), e.end());
+  mode.type = *best >= threshold ? names[best - e.begin()] : "coupled";
+}
+
+// Quadratic problem (lambda^2 M + lambda G + K) x = 0 in companion form, dense.
+std::vector<Mode> quadratic_modes(const Matrix& M, const Matrix& G, const Matrix& K) {
+  const int n = static_cast<int>(M.rows()), n2 = 2 * n;
+  const Eigen::LLT<Matrix> llt(M);
+  if (llt.info() != Eigen::Success)
+    throw NumericalError("quadratic eigenanalysis: the mass matrix is not positive definite");
+  Matrix A = Matrix::Zero(n2, n2);
+  A.topRightCorner(n, n).setIdentity();
+  A.bottomLeftCorner(n, n) = -llt.solve(K);
+  A.bottomRightCorner(n, n) = -llt.solve(G);
+  Vector wr(n2), wi(n2);
+  Matrix vr(n2, n2);
+  int lwork = -1, info = 0, one = 1;
+  double wq = 0, dummy = 0;
+  dgeev_("N", "V", &n2, A.data(), &n2, wr.data(), wi.data(), &dummy, &one, vr.data(), &n2, &wq,
+         &lwork, &info);
+  lwork = static_cast<int>(wq);
+  std::vector<double> work(static_cast<std::size_t>(std::max(1, lwork)));
+  dgeev_("N", "V", &n2, A.data(), &n2, wr.data(), wi.data(), &dummy, &one, vr.data(), &n2,
+         work.data(), &lwork, &info);
+  if (info != 0)
+    throw NumericalError("quadratic eigenanalysis failed (LAPACK dgeev info " +
+                         std::to_string(info) + ")");
+  std::vector<Mode> modes;
+  for (int j = 0; j < n2; ++j) {
+    const std::complex<double> lam(wr(j), wi(j));
+    ComplexVector x(n);
+    if (wi(j) > 0) {
+      for (int i = 0; i < n; ++i) x(i) = {vr(i, j), vr(i, j + 1)};
+    } else if (wi(j) == 0) {
+      for (int i = 0; i < n; ++i) x(i) = vr(i, j);
+    } else {
+      continue;  // conjugate of the previous column
+    }
+    Mode m;
+    m.eigenvalue = lam;
+    m.frequency = std::abs(lam);
+    m.damping = m.frequency > 0 ? -lam.real() / m.frequency : 0.0;
+    m.shape = x;
+    modes.push_back(std::move(m));
+  }
+  // A real pair +-a (static divergence of a conservative system) appears twice; keep +a.
+  std::vector<Mode> out;
+  for (auto& m : modes) {
+    if (m.eigenvalue.imag() == 0 && m.eigenvalue.real() < 0) {
+      const bool twin = std::any_of(modes.begin(), modes.end(), [&](const Mode& o) {
+        return o.eigenvalue.imag() == 0 &&
+               std::abs(o.eigenvalue.real() + m.eigenvalue.real()) <=
+                   1e-8 * std::abs(m.eigenvalue.real());
+      });
+      if (twin) continue;
+    }
+    out.push_back(std::move(m));
+  }
+  std::sort(out.begin(), out.end(),
+            [](const Mode& a, const Mode& b) { return a.frequency < b.frequency; });
+  return out;
+}
+
+std::vector<Mode> from_symmetric(const SymmetricModes& s) {
+  std::vector<Mode> out;
+  for (int i = 0; i < s.lambda.size(); ++i) {
+    Mode m;
+    const double l = s.lambda(i);
+    m.frequency = std::sqrt(std::abs(l));
+    m.damping = l < 0 ? -1.0 : 0.0;
+    m.eigenvalue = l >= 0 ? std::complex<double>(0, m.frequency) : std::complex<double>(m.frequency, 0);
+    m.shape = s.vectors.col(i).cast<std::complex<double>>();
+    out.push_back(std::move(m));
+  }
+  return out;
+}
+
+}  // namespace
+
+double mac(const ComplexVector& a, const ComplexVector& b) {
+  const double na = a.squaredNorm(), nb = b.squaredNorm();
+  if (na == 0 || nb == 0) return 0.0;
+  return std::norm(a.dot(b)) / (na * nb);
+}
+
+ModalResult compute_modes(const SparseMatrix& M, const SparseMatrix& G, const SparseMatrix& K,
+                          const std::vector<DofKind>& kinds, const ModeOptions& o) {
+  const int n = static_cast<int>(M.rows());
+  if (M.cols() != n || K.rows() != n || K.cols() != n || (G.size() > 0 && (G.rows() != n || G.cols() != n)))
+    throw DimensionError("compute_modes: M, G and K must be square of one size (M is " +
+                         std::to_string(M.rows()) + "x" + std::to_string(M.cols()) + ", K is " +
+                         std::to_string(K.rows()) + "x" + std::to_string(K.cols()) + ")");
+  if (!kinds.empty() && static_cast<int>(kinds.size()) != n)
+    throw DimensionError("compute_modes: " + std::to_string(kinds.size()) + " DOF kinds for " +
+                         std::to_string(n) + " DOFs");
+  if (o.count < 1) throw InputError("modes: count " + std::to_string(o.count) + "; expected >= 1");
+  bool has_g = false;
+  if (o.gyroscopic)
+    for (int c = 0; c < G.outerSize() && !has_g; ++c)
+      for (SparseMatrix::InnerIterator it(G, c); it; ++it)
+        if (it.value() != 0) has_g = true;
+  const bool sparse = o.method == EigenMethod::sparse ||
+                      (o.method == EigenMethod::automatic && n > o.sparse_threshold);
+  ModalResult r;
+  const int count = std::min(o.count, n);
+  if (!sparse) {
+    r.method = "dense-lapack";
+    if (has_g) {
+      r.method += "+quadratic";
+      r.modes = quadratic_modes(Matrix(M), Matrix(G), Matrix(K));
+    } else {
+      r.modes = from_symmetric(lowest_modes_dense(Matrix(M), Matrix(K), count));
+    }
+  } else {
+    r.method = "sparse-lanczos-cholmod";
+    const int nb = std::min(n - 1, has_g ? count + o.basis_extra : count);
+    // Shift slightly below zero so rigid-body modes (K singular) still factor.
+    const double scale = K.diagonal().cwiseAbs().maxCoeff() /
+                         std::max(M.diagonal().cwiseAbs().maxCoeff(), 1e-300);
+    const double shift = -1e-9 * scale;
+    const SymmetricModes s = lowest_modes_sparse(M, K, nb, shift);
+    if (has_g) {
+      r.method += "+projected-quadratic";
+      const Matrix& P = s.vectors;
+      const Matrix Mr = P.transpose() * (M * P), Kr = P.transpose() * (K * P);
+      const Matrix Gr = P.transpose() * (G * P);
+      auto modes = quadratic_modes(0.5 * (Mr + Mr.transpose()), Gr, 0.5 * (Kr + Kr.transpose()));
+      for (auto& m : modes) m.shape = P.cast<std::complex<double>>() * m.shape;
+      r.modes = std::move(modes);
+    } else {
+      r.modes = from_symmetric(s);
+    }
+  }
+  if (static_cast<int>(r.modes.size()) > count) r.modes.resize(static_cast<std::size_t>(count));
+  const double fmax = r.modes.empty() ? 0.0 : r.modes.back().frequency;
+  int rigid = 0;
+  for (auto& m : r.modes) {
+    // Normalize: unit M-norm, largest entry real positive (stable signs for tracking).
+    const double nm = std::sqrt(std::max(std::real(m.shape.dot(M * m.shape)), 1e-300));
+    m.shape /= nm;
+    Eigen::Index imax = 0;
+    m.shape.cwiseAbs().maxCoeff(&imax);
+    m.shape *= std::abs(m.shape(imax)) / m.shape(imax);
+    classify(m, M, kinds, o.type_threshold);
+    // Near-zero frequencies relative to the highest retained: rigid-body modes.
+    if (m.frequency <= 1e-6 * std::max(fmax, 1.0) && m.damping >= 0) {
+      m.type = "rigid";
+      ++rigid;
+    }
+  }
+  if (rigid > 0)
+    r.warnings.push_back(std::to_string(rigid) +
+                         " rigid-body (zero-frequency) mode(s): the model is not held; if a clamp "
+                         "was intended set 'root: clamped' or add springs");
+  return r;
+}
+
+ModalResult compute_modes(const BeamMatrices& b, double omega, const ModeOptions& o) {
+  const SparseMatrix K = b.K0 + omega * omega * b.K2;
+  const SparseMatrix G = omega * b.G1;
+  std::vector<DofKind> kinds;
+  for (const auto& d : b.dofs) kinds.push_back(d.kind);
+  ModalResult r = compute_modes(b.M, G, K, kinds, o);
+  for (auto& w : r.warnings) w = "beam '" + b.name + "': " + w;
+  return r;
+}
+
+}  // namespace ase::structure
