@@ -5,6 +5,7 @@
 
 #include "core/error.hpp"
 #include "io/json_model.hpp"
+#include "io/mat_file.hpp"
 #include "io/openfast_lin.hpp"
 #include "io/yaml_model.hpp"
 
@@ -17,6 +18,8 @@ const std::vector<ModelFormat>& model_formats() {
       {"yaml", {".yaml", ".yml"}, "asekit model file (docs/model-format.md)", read_yaml_model,
        write_yaml_model},
       {"json", {".json"}, "metadata and matrices for scripts", read_json_model, write_json_model},
+      {"mat", {".mat"}, "MATLAB/Octave level-5 .mat (matrices, cell arrays of names, structs)",
+       read_mat_model, write_mat_model},
       {"openfast", {".lin"}, "OpenFAST linearization file (read only)",
        [](const fs::path& p) { return AnyModel(read_openfast_lin(p)); }, {}},
   };

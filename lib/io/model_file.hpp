@@ -26,6 +26,12 @@ struct ModelFormat {
   std::string description;
   std::function<AnyModel(const std::filesystem::path&)> read;
   std::function<void(const AnyModel&, const std::filesystem::path&)> write;
+  /// What the written file keeps (the round-trip tests check exactly this): signal metadata
+  /// and operating point, second-order models, periodic models. A writer refuses a model kind
+  /// it cannot hold with an InputError naming the kind.
+  bool carries_signals = true;
+  bool second_order = true;
+  bool periodic = true;
 };
 
 /// Every format asekit knows, in the order --help lists them.
