@@ -16,7 +16,8 @@ namespace fs = std::filesystem;
 void write_matrix_csv(const Matrix& m, const fs::path& path) {
   write_text_atomically(path, [&](std::ostream& out) {
     out << "# " << m.rows() << " x " << m.cols() << "\n";
-    for (Eigen::Index i = 0; i < m.rows(); ++i) {
+    // An empty matrix is its shape line only (rows of zero values would be blank lines).
+    for (Eigen::Index i = 0; i < (m.cols() > 0 ? m.rows() : 0); ++i) {
       for (Eigen::Index j = 0; j < m.cols(); ++j) out << (j ? "," : "") << format_double(m(i, j));
       out << "\n";
     }
@@ -67,6 +68,8 @@ Matrix read_matrix_csv(const fs::path& path) {
   }
   const Eigen::Index nr = static_cast<Eigen::Index>(rows.size());
   const Eigen::Index nc = rows.empty() ? 0 : static_cast<Eigen::Index>(rows.front().size());
+  if (nr == 0 && shape_rows >= 0 && (shape_rows == 0 || shape_cols == 0) && shape_cols >= 0)
+    return Matrix(shape_rows, shape_cols);
   if (shape_rows >= 0 && (shape_rows != nr || (nr > 0 && shape_cols != nc)))
     throw InputError(path.string() + ": header says " + std::to_string(shape_rows) + " x " +
                      std::to_string(shape_cols) + " but the file holds " + std::to_string(nr) +

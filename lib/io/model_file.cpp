@@ -4,6 +4,7 @@
 #include <cctype>
 
 #include "core/error.hpp"
+#include "io/csv_model.hpp"
 #include "io/json_model.hpp"
 #include "io/mat_file.hpp"
 #include "io/openfast_lin.hpp"
@@ -20,6 +21,8 @@ const std::vector<ModelFormat>& model_formats() {
       {"json", {".json"}, "metadata and matrices for scripts", read_json_model, write_json_model},
       {"mat", {".mat"}, "MATLAB/Octave level-5 .mat (matrices, cell arrays of names, structs)",
        read_mat_model, write_mat_model},
+      {"csv", {".csv"}, "CSV index of signals and operating point plus one CSV per matrix",
+       read_csv_model, write_csv_model},
       {"openfast", {".lin"}, "OpenFAST linearization file (read only)",
        [](const fs::path& p) { return AnyModel(read_openfast_lin(p)); }, {}},
   };
