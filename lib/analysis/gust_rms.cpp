@@ -1,0 +1,109 @@
+#include "analysis/gust_rms.hpp"
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+#include "analysis/gust_statistics.hpp"
+#include "core/error.hpp"
+#include "linalg/lyapunov.hpp"
+
+namespace ase::gust {
+
+std::string_view to_string(Method m) {
+  switch (m) {
+    case Method::lyapunov: return "lyapunov";
+    case Method::frequency: return "frequency";
+    case Method::both: return "both";
+  }
+  return "both";
+}
+
+Method method_from_string(std::string_view text) {
+  if (text == "lyapunov") return Method::lyapunov;
+  if (text == "frequency") return Method::frequency;
+  if (text == "both") return Method::both;
+  throw InputError("method '" + std::string(text) + "': expected lyapunov, frequency or both");
+}
+
+void fill_statistics(MethodResult& r, const GustPlant& plant, const Matrix& covariance,
+                     const Vector& rate_variance, double sigma_w) {
+  const int ny = plant.num_outputs();
+  r.covariance = 0.5 * (covariance + covariance.transpose());
+  r.correlation = Matrix::Zero(ny, ny);
+  r.outputs.resize(static_cast<std::size_t>(ny));
+  for (int i = 0; i < ny; ++i) {
+    auto& o = r.outputs[static_cast<std::size_t>(i)];
+    o.name = plant.output_names[static_cast<std::size_t>(i)];
+    o.unit = plant.output_units[static_cast<std::size_t>(i)];
+    o.rms = std::sqrt(std::max(0.0, r.covariance(i, i)));
+    o.abar = o.rms / sigma_w;
+    o.rate_rms = std::isinf(rate_variance(i)) ? rate_variance(i)
+                                               : std::sqrt(std::max(0.0, rate_variance(i)));
+    o.n0 = o.rms > 0 ? o.rate_rms / (2.0 * std::numbers::pi * o.rms)
+                     : std::numeric_limits<double>::quiet_NaN();
+  }
+  for (int i = 0; i < ny; ++i)
+    for (int j = 0; j < ny; ++j) {
+      const double s = r.outputs[static_cast<std::size_t>(i)].rms *
+                       r.outputs[static_cast<std::size_t>(j)].rms;
+      r.correlation(i, j) = s > 0 ? r.covariance(i, j) / s
+                                  : std::numeric_limits<double>::quiet_NaN();
+    }
+}
+
+MethodResult gust_response_lyapunov(const GustPlant& plant, const Turbulence& turbulence,
+                                    int von_karman_order) {
+  const ShapingFilter f = shaping_filter(turbulence, von_karman_order);
+  const int n = plant.num_states(), nf = static_cast<int>(f.A.rows());
+  const int na = n + nf, ny = plant.num_outputs();
+  // x_a = [x; x_f]:  x' = A x + g C_f x_f,  x_f' = A_f x_f + B_f n,  y = C x + d C_f x_f.
+  Matrix Aa = Matrix::Zero(na, na), Ba = Matrix::Zero(na, 1), Ca(ny, na);
+  Aa.topLeftCorner(n, n) = plant.A;
+  Aa.topRightCorner(n, nf) = plant.g * f.C;
+  Aa.bottomRightCorner(nf, nf) = f.A;
+  Ba.bottomRows(nf) = f.B;
+  Ca.leftCols(n) = plant.C;
+  Ca.rightCols(nf) = plant.d * f.C;
+  const auto lyap = linalg::solve_lyapunov(Aa, Ba * Ba.transpose());
+  if (!lyap.ok())
+    throw NumericalError("gust Lyapunov solve failed: " + std::string(linalg::to_string(lyap.status)));
+  const Matrix cov = Ca * lyap.X * Ca.transpose();
+  // y' = Ca Aa x_a + Ca Ba n: white (infinite variance) where Ca Ba != 0.
+  const Matrix CaAa = Ca * Aa;
+  const Vector direct = Ca * Ba;
+  Vector rate(ny);
+  for (int i = 0; i < ny; ++i) {
+    if (plant.d(i) != 0.0 && direct(i) != 0.0)
+      rate(i) = std::numeric_limits<double>::infinity();
+    else
+      rate(i) = (CaAa.row(i) * lyap.X * CaAa.row(i).transpose())(0, 0);
+  }
+  MethodResult r;
+  r.method = "lyapunov";
+  r.error_estimate = lyap.residual;
+  fill_statistics(r, plant, cov, rate, turbulence.sigma);
+  return r;
+}
+
+GustResult gust_response(const GustPlant& plant, const Turbulence& turbulence,
+                         const GustOptions& options) {
+  validate(turbulence);
+  require_stable(plant);
+  GustResult out;
+  out.turbulence = turbulence;
+  out.filter = &rational_shape(turbulence.kind, options.von_karman_order);
+  if (options.method != Method::frequency)
+    out.lyapunov = gust_response_lyapunov(plant, turbulence, options.von_karman_order);
+  if (options.method != Method::lyapunov)
+    out.frequency = gust_response_frequency(plant, turbulence, options);
+  if (out.lyapunov && out.frequency) {
+    for (std::size_t i = 0; i < out.lyapunov->outputs.size(); ++i) {
+      const double a = out.lyapunov->outputs[i].rms, b = out.frequency->outputs[i].rms;
+      out.rms_relative_difference.push_back(b > 0 ? std::abs(a - b) / b : std::abs(a - b));
+    }
+  }
+  return out;
+}
+
+}  // namespace ase::gust
