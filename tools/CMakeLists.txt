@@ -7,7 +7,11 @@ configure_file(support/version.hpp.in ${PROJECT_BINARY_DIR}/generated/ase_versio
 # Each tool names the domains it calls; add a line here with a new tools/ase-NAME.cpp.
 foreach(_tool_line IN ITEMS
     "ase-export|asekit_io"
-    "ase-modes|asekit_io;asekit_analysis")
+    "ase-fit|asekit_io;asekit_aero"
+    "ase-gust|asekit_io;asekit_analysis"
+    "ase-modes|asekit_io;asekit_analysis"
+    "ase-rlocus|asekit_io;asekit_analysis"
+    "ase-response|asekit_io;asekit_analysis")
   string(REPLACE "|" ";" _parts "${_tool_line}")
   list(POP_FRONT _parts _name)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${_name}.cpp)
