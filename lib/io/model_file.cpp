@@ -7,6 +7,7 @@
 #include "io/csv_model.hpp"
 #include "io/json_model.hpp"
 #include "io/mat_file.hpp"
+#include "io/op4.hpp"
 #include "io/openfast_lin.hpp"
 #include "io/yaml_model.hpp"
 
@@ -23,6 +24,9 @@ const std::vector<ModelFormat>& model_formats() {
        read_mat_model, write_mat_model},
       {"csv", {".csv"}, "CSV index of signals and operating point plus one CSV per matrix",
        read_csv_model, write_csv_model},
+      {"op4", {".op4"}, "Nastran OUTPUT4 text: real matrices A, B, C, D (G, H); no signal names",
+       read_op4_model, write_op4_model, /*carries_signals=*/false, /*second_order=*/false,
+       /*periodic=*/false},
       {"openfast", {".lin"}, "OpenFAST linearization file (read only)",
        [](const fs::path& p) { return AnyModel(read_openfast_lin(p)); }, {}},
   };
