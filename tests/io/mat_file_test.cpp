@@ -4,6 +4,9 @@
 #include <gtest/gtest.h>
 #include <matio.h>
 
+#include <fstream>
+
+#include <cstdlib>
 #include <limits>
 
 #include "core/error.hpp"
@@ -87,6 +90,41 @@ TEST(MatFile, OperatingPointNamesMustBeIdentifiers) {
   EXPECT_THAT([&] { write_mat_model(s, p); },
               ThrowsMessage<InputError>(HasSubstr("operating-point parameter 'wind speed' cannot be a MATLAB struct field")));
   EXPECT_FALSE(fs::exists(p));
+}
+
+
+bool on_path(const char* program) {
+  const std::string cmd = std::string("command -v ") + program + " > /dev/null 2>&1";
+  return std::system(cmd.c_str()) == 0;
+}
+
+// The point of the layout: MATLAB/Octave and SciPy users get the model with `load`.
+TEST(MatFile, OctaveAndScipyLoadTheFields) {
+  const fs::path dir = test::temp_dir();
+  const fs::path p = dir / "periodic.mat";
+  write_mat_model(test::rich_periodic(), p);
+  if (on_path("octave")) {
+    const std::string script =
+        "s = load('" + p.string() + "'); assert(isequal(size(s.A), [4 4 3])); assert(iscellstr(s.state_names)); "
+        "assert(strcmp(s.state_names{2}, 'flap_b2')); assert(strcmp(s.state_frame{2}, 'rotating')); "
+        "assert(s.state_blade(2) == 2); assert(s.state_derivative_order(1) == 2); "
+        "assert(strcmp(s.state_kind{3}, 'rate')); assert(s.operating_point.rho == 1.225); "
+        "assert(strcmp(s.operating_point_units.V, 'm/s')); assert(abs(s.rotor_speed - 1/3) == 0); "
+        "assert(numel(s.azimuths) == 3); assert(s.sample_operating_point{2}.azimuth == s.azimuths(2));";
+    EXPECT_EQ(std::system(("octave --no-gui --norc --quiet --no-window-system --eval \"" + script +
+                           "\" > /dev/null 2>&1").c_str()), 0) << script;
+  }
+  if (fs::exists("/usr/bin/python3")) {
+    const std::string script =
+        "import sys\ntry:\n import scipy.io as sio\nexcept ImportError:\n sys.exit(0)\n"
+        "m = sio.loadmat(sys.argv[1])\nassert m['A'].shape == (4, 4, 3)\n"
+        "assert [n[0] for n in m['input_names'].ravel()] == ['pitch_b1', 'torque']\n"
+        "assert m['input_blade'].ravel().tolist() == [1, 0]\n"
+        "assert m['operating_point']['V'][0, 0][0, 0] == 123.456789012345678\n";
+    const fs::path py = dir / "check.py";
+    std::ofstream(py) << script;
+    EXPECT_EQ(std::system(("/usr/bin/python3 " + py.string() + " " + p.string() + " > /dev/null 2>&1").c_str()), 0);
+  }
 }
 
 }  // namespace

@@ -22,7 +22,7 @@ std::vector<std::string> writable_extensions() {
 class RoundTrip : public ::testing::TestWithParam<std::string> {
  protected:
   fs::path file() const { return test::temp_dir() / ("model" + GetParam()); }
-  const ModelFormat& format() const { return format_for(file(), true); }
+  const ModelFormat& format() const { return format_for("model" + GetParam(), true); }
 };
 
 TEST_P(RoundTrip, StateSpaceIsBitIdentical) {
