@@ -64,8 +64,12 @@ struct GustResult {
   /// Per output |rms_lyapunov - rms_frequency| / rms_frequency (both methods only).
   std::vector<double> rms_relative_difference;
   const RationalShape* filter = nullptr;  ///< shape used by the Lyapunov path
-  /// The result to report first: lyapunov when computed, else frequency.
-  const MethodResult& primary() const { return lyapunov ? *lyapunov : *frequency; }
+  /// The result reported as `rms`, `abar`, `n0`: the method run when only one was; with both,
+  /// lyapunov for Dryden (exact) and frequency for von Karman (true spectrum, not a fit).
+  const MethodResult& primary() const {
+    if (lyapunov && frequency) return turbulence.kind == SpectrumKind::dryden ? *lyapunov : *frequency;
+    return lyapunov ? *lyapunov : *frequency;
+  }
 };
 
 /// Runs the requested methods on a plant (stability checked first).

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -12,6 +13,12 @@
 
 namespace ase::gust {
 namespace {
+
+std::string fmt(double v) {
+  std::ostringstream os;
+  os << v;
+  return os.str();
+}
 
 constexpr double kPi = std::numbers::pi;
 
@@ -169,12 +176,12 @@ double von_karman_a() {
 void validate(const Turbulence& t) {
   auto check = [](double v, const char* what, const char* hint) {
     if (!(std::isfinite(v) && v > 0))
-      throw InputError(std::string(what) + " = " + std::to_string(v) +
+      throw InputError(std::string(what) + " = " + fmt(v) +
                        ": expected a positive finite value" + hint);
   };
   if (!(t.velocity > 0))
     throw InputError(
-        "velocity: missing or not positive (found " + std::to_string(t.velocity) +
+        "velocity: missing or not positive (found " + fmt(t.velocity) +
         "); the gust spectra are spatial and need the true airspeed V (m/s) to become "
         "temporal: give --velocity or an operating point 'V' in the model");
   check(t.velocity, "velocity", " (m/s)");
