@@ -6,7 +6,7 @@ ase_domain(io DEPS asekit_core yaml-cpp nlohmann_json::nlohmann_json PkgConfig::
 ase_domain(analysis DEPS asekit_linalg)
 ase_domain(periodic DEPS asekit_linalg asekit_analysis)
 ase_domain(structure DEPS asekit_linalg)
-ase_domain(aero DEPS asekit_linalg PkgConfig::NLOPT)
+ase_domain(aero DEPS asekit_linalg asekit_io PkgConfig::NLOPT)
 ase_domain(aeroelastic DEPS asekit_aero asekit_structure asekit_analysis)
 ase_domain(rotor DEPS asekit_periodic asekit_structure)
 ase_domain(reduce DEPS asekit_linalg asekit_analysis)

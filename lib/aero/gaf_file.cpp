@@ -1,0 +1,407 @@
+#include "aero/gaf_file.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "aero/csv_table.hpp"
+#include "aero/yaml_reader.hpp"
+#include "core/error.hpp"
+#include "io/atomic_file.hpp"
+#include "io/number_format.hpp"
+#include "io/yaml_model.hpp"
+
+namespace ase {
+namespace fs = std::filesystem;
+using aero_detail::Reader;
+using json = nlohmann::json;
+
+namespace {
+
+ReferenceLength reference_kind(const Reader& r, const std::string& ptr) {
+  if (!r.has(ptr)) return ReferenceLength::semichord;
+  const std::string s = r.text(ptr);
+  if (s == "semichord") return ReferenceLength::semichord;
+  if (s == "chord") return ReferenceLength::chord;
+  r.fail(ptr, "found '" + s + "', expected semichord or chord");
+}
+
+// Long-format CSV mach,k,row,column,re,im into a set with the given names.
+GafSet read_csv_data(const fs::path& csv, GafTable proto) {
+  const auto t = aero_detail::read_csv_table(csv);
+  const auto cm = t.column("mach"), ck = t.column("k"), cr = t.column("row"), cc = t.column("column"),
+             cre = t.column("re"), cim = t.column("im");
+  std::map<std::string, int> row_of, col_of;
+  for (int i = 0; i < proto.num_modes(); ++i) row_of[proto.mode_names[static_cast<std::size_t>(i)]] = i;
+  int j = 0;
+  for (const auto* list : {&proto.mode_names, &proto.control_names, &proto.gust_names})
+    for (const auto& n : *list) col_of[n] = j++;
+  std::map<double, std::map<double, ComplexMatrix>> data;
+  const int nm = proto.num_modes(), nc = proto.num_columns();
+  for (std::size_t r = 0; r < t.rows.size(); ++r) {
+    const std::string at = csv.string() + ": line " + std::to_string(t.lines[r]) + ": ";
+    const auto ri = row_of.find(t.text(r, cr));
+    const auto ci = col_of.find(t.text(r, cc));
+    if (ri == row_of.end()) throw InputError(at + "row '" + t.text(r, cr) + "' is not a mode name");
+    if (ci == col_of.end())
+      throw InputError(at + "column '" + t.text(r, cc) + "' is not a mode, control or gust name");
+    auto& q = data[t.number(r, cm)][t.number(r, ck)];
+    if (q.size() == 0) q = ComplexMatrix::Constant(nm, nc, {NAN, NAN});
+    q(ri->second, ci->second) = {t.number(r, cre), t.number(r, cim)};
+  }
+  GafSet set;
+  for (auto& [mach, by_k] : data) {
+    GafTable tab = proto;
+    tab.mach = mach;
+    for (auto& [k, q] : by_k) {
+      if (!q.allFinite())
+        throw InputError(csv.string() + ": Mach " + format_double(mach) + ", k " + format_double(k) +
+                         ": some elements missing (expected " + std::to_string(nm) + " x " +
+                         std::to_string(nc) + " rows per k)");
+      tab.k.push_back(k);
+      tab.qhh.push_back(q.leftCols(nm));
+      tab.qhc.push_back(q.middleCols(nm, proto.num_controls()));
+      tab.qhg.push_back(q.rightCols(proto.num_gusts()));
+    }
+    set.tables.push_back(std::move(tab));
+  }
+  return set;
+}
+
+std::vector<double> station_values(const Reader& r, const std::string& ptr, std::size_t n) {
+  if (!r.has(ptr)) return {};
+  auto v = r.numbers(ptr);
+  if (v.size() != n)
+    r.fail(ptr, "found " + std::to_string(v.size()) + " values, expected one per station (" +
+                    std::to_string(n) + ")");
+  return v;
+}
+
+std::vector<StripShape> read_shapes(const Reader& r, const std::string& ptr, std::size_t ns) {
+  std::vector<StripShape> out;
+  if (!r.has(ptr)) return out;
+  const json& list = r.at(ptr);
+  if (!list.is_array()) r.fail(ptr, "expected a list of {name, w, theta, beta}");
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const std::string p = ptr + "/" + std::to_string(i);
+    StripShape s;
+    s.name = r.text(p + "/name");
+    s.w = station_values(r, p + "/w", ns);
+    s.theta = station_values(r, p + "/theta", ns);
+    s.beta = station_values(r, p + "/beta", ns);
+    out.push_back(std::move(s));
+  }
+  return out;
+}
+
+// Mode shapes from a CSV with columns mode,station,w,theta[,beta] (station 1-based).
+std::vector<StripShape> read_shape_csv(const fs::path& csv, std::size_t ns) {
+  const auto t = aero_detail::read_csv_table(csv);
+  const auto cm = t.column("mode"), cs = t.column("station"), cw = t.column("w"),
+             ct = t.column("theta");
+  const bool has_beta = t.has_column("beta");
+  std::vector<StripShape> out;
+  for (std::size_t r = 0; r < t.rows.size(); ++r) {
+    const std::string& name = t.text(r, cm);
+    auto it = std::find_if(out.begin(), out.end(), [&](const StripShape& s) { return s.name == name; });
+    if (it == out.end()) {
+      out.push_back({name, std::vector<double>(ns, NAN), std::vector<double>(ns, NAN),
+                     std::vector<double>(ns, 0.0)});
+      it = out.end() - 1;
+    }
+    const double st = t.number(r, cs);
+    if (st < 1 || st > static_cast<double>(ns) || st != std::floor(st))
+      throw InputError(csv.string() + ": line " + std::to_string(t.lines[r]) + ": station " +
+                       t.text(r, cs) + ", expected 1.." + std::to_string(ns));
+    const auto s = static_cast<std::size_t>(st) - 1;
+    it->w[s] = t.number(r, cw);
+    it->theta[s] = t.number(r, ct);
+    if (has_beta) it->beta[s] = t.number(r, t.column("beta"));
+  }
+  for (const auto& s : out)
+    for (std::size_t i = 0; i < ns; ++i)
+      if (std::isnan(s.w[i]) || std::isnan(s.theta[i]))
+        throw InputError(csv.string() + ": mode '" + s.name + "' has no row for station " +
+                         std::to_string(i + 1));
+  return out;
+}
+
+}  // namespace
+
+namespace aero_detail {
+// gaf_op4.cpp: the matrices of an OUTPUT4 file (the only use of io's OP4 reader).
+std::vector<ComplexMatrix> read_op4_matrices(const fs::path& op4, const std::string& name);
+}  // namespace aero_detail
+
+namespace {
+
+GafSet read_op4_source(const Reader& r, const fs::path& dir) {
+  const fs::path op4 = dir / r.text("/op4/file");
+  const std::string name = r.has("/op4/matrix") ? r.text("/op4/matrix") : "QHH";
+  std::vector<double> mach, k;
+  double refc = r.number_or("/op4/reference_chord", 0.0);
+  if (r.has("/op4/bdf")) {
+    const NastranAeroCards cards = read_nastran_aero_cards(dir / r.text("/op4/bdf"));
+    mach = cards.mach;
+    k = cards.k;
+    if (refc <= 0.0) refc = cards.refc;
+  }
+  if (r.has("/op4/mach")) mach = r.numbers("/op4/mach");
+  if (r.has("/op4/k")) k = r.numbers("/op4/k");
+  if (mach.empty() || k.empty())
+    r.fail("/op4", "expected bdf (MKAERO1 cards) or both mach and k lists");
+  if (!(refc > 0.0))
+    r.fail("/op4/reference_chord", "no reference chord (AERO REFC in the deck, or reference_chord)");
+  const auto matrices = aero_detail::read_op4_matrices(op4, name);
+  GafSet set = gaf_set_from_qhh_matrices(matrices, mach, k, refc, op4.string());
+  const auto names = r.names("/modes");
+  for (auto& t : set.tables) {
+    if (!names.empty()) {
+      if (static_cast<int>(names.size()) != t.num_modes())
+        r.fail("/modes", "found " + std::to_string(names.size()) + " names for " +
+                             std::to_string(t.num_modes()) + " modes in " + op4.string());
+      t.mode_names = names;
+    }
+  }
+  return set;
+}
+
+}  // namespace
+
+StripModel read_strip_model(const fs::path& yaml_path, std::vector<double>* k_out) {
+  const YamlTree y = load_yaml_tree(yaml_path);
+  const Reader r{y, yaml_path.string()};
+  const fs::path dir = yaml_path.parent_path();
+  const std::string b = "/strip_theory";
+  StripModel m;
+  m.reference_semichord = r.number(b + "/reference_semichord");
+  m.gust_reference_x = r.number_or(b + "/gust_reference_x", 0.0);
+  m.mach = r.number_or(b + "/mach", 0.0);
+  if (k_out) *k_out = r.numbers(b + "/k");
+  if (r.has(b + "/stations_file")) {
+    const auto t = aero_detail::read_csv_table(dir / r.text(b + "/stations_file"));
+    for (std::size_t i = 0; i < t.rows.size(); ++i) {
+      StripStation s;
+      s.y = t.number(i, t.column("y"));
+      s.section.semichord = t.number(i, t.column("semichord"));
+      s.section.axis = t.number(i, t.column("axis"));
+      s.section.hinge = t.has_column("hinge") ? t.number(i, t.column("hinge")) : 1.0;
+      s.x_mid = t.has_column("x_mid") ? t.number(i, t.column("x_mid")) : 0.0;
+      s.weight = t.has_column("weight") ? t.number(i, t.column("weight")) : -1.0;
+      m.stations.push_back(s);
+    }
+  } else {
+    const json& st = r.at(b + "/stations");
+    if (!st.is_array()) r.fail(b + "/stations", "expected a list of stations");
+    for (std::size_t i = 0; i < st.size(); ++i) {
+      const std::string p = b + "/stations/" + std::to_string(i);
+      StripStation s;
+      s.y = r.number_or(p + "/y", 0.0);
+      s.section.semichord = r.number(p + "/semichord");
+      s.section.axis = r.number_or(p + "/axis", 0.0);
+      s.section.hinge = r.number_or(p + "/hinge", 1.0);
+      s.x_mid = r.number_or(p + "/x_mid", 0.0);
+      s.weight = r.number_or(p + "/weight", -1.0);
+      m.stations.push_back(s);
+    }
+  }
+  const std::size_t ns = m.stations.size();
+  m.modes = r.has(b + "/modes_file") ? read_shape_csv(dir / r.text(b + "/modes_file"), ns)
+                                     : read_shapes(r, b + "/modes", ns);
+  m.controls = read_shapes(r, b + "/controls", ns);
+  m.gusts = r.names(b + "/gusts");
+  return m;
+}
+
+GafSet read_gaf_source(const fs::path& path) {
+  const YamlTree y = load_yaml_tree(path);
+  const Reader r{y, path.string()};
+  if (!r.has("/asekit_gaf")) r.fail("/asekit_gaf", "missing: not an asekit GAF file");
+  const fs::path dir = path.parent_path();
+  GafSet set;
+  if (r.has("/strip_theory")) {
+    std::vector<double> k;
+    const StripModel m = read_strip_model(path, &k);
+    set.tables.push_back(strip_theory_gaf(m, k));
+    set.tables.back().source = path.string() + ": " + set.tables.back().source;
+  } else if (r.has("/op4")) {
+    set = read_op4_source(r, dir);
+  } else if (r.has("/data")) {
+    GafTable proto;
+    proto.reference_length = r.number("/reference_length");
+    proto.reference_kind = reference_kind(r, "/reference_length_is");
+    proto.gust_reference_x = r.number_or("/gust_reference_x", 0.0);
+    proto.mode_names = r.names("/modes");
+    proto.control_names = r.names("/controls");
+    proto.gust_names = r.names("/gusts");
+    if (proto.mode_names.empty()) r.fail("/modes", "expected the list of mode names");
+    proto.source = r.has("/source") ? r.text("/source") : path.string();
+    set = read_csv_data(dir / r.text("/data"), proto);
+  } else {
+    r.fail("/", "expected one of the keys data, strip_theory or op4");
+  }
+  set.validate(path.string());
+  return set;
+}
+
+void write_gaf_set(const GafSet& set, const fs::path& yaml_path) {
+  const GafTable& f = set.tables.at(0);
+  const fs::path csv = yaml_path.parent_path() / (yaml_path.stem().string() + "_data.csv");
+  std::vector<std::string> cols = f.mode_names;
+  cols.insert(cols.end(), f.control_names.begin(), f.control_names.end());
+  cols.insert(cols.end(), f.gust_names.begin(), f.gust_names.end());
+  write_text_atomically(csv, [&](std::ostream& out) {
+    out << "mach,k,row,column,re,im\n";
+    for (const auto& t : set.tables)
+      for (int l = 0; l < t.num_k(); ++l) {
+        const ComplexMatrix q = t.all_columns(l);
+        for (int j = 0; j < t.num_columns(); ++j)
+          for (int i = 0; i < t.num_modes(); ++i)
+            out << format_double(t.mach) << ',' << format_double(t.k[static_cast<std::size_t>(l)])
+                << ',' << t.mode_names[static_cast<std::size_t>(i)] << ','
+                << cols[static_cast<std::size_t>(j)] << ',' << format_double(q(i, j).real())
+                << ',' << format_double(q(i, j).imag()) << '\n';
+      }
+  });
+  json t;
+  t["asekit_gaf"] = 1;
+  t["convention"] =
+      "f_h = q [Q_hh xi + Q_hc delta + Q_hg w_g / V] (Nastran QHH sign), k = omega b / V";
+  t["reference_length"] = f.reference_length;
+  t["reference_length_is"] = f.reference_kind == ReferenceLength::chord ? "chord" : "semichord";
+  t["gust_reference_x"] = f.gust_reference_x;
+  t["modes"] = f.mode_names;
+  t["controls"] = f.control_names;
+  t["gusts"] = f.gust_names;
+  t["source"] = f.source;
+  t["data"] = csv.filename().string();
+  write_text_atomically(yaml_path, [&](std::ostream& out) { emit_yaml_tree(t, out); });
+}
+
+GafSet gaf_set_from_qhh_matrices(const std::vector<ComplexMatrix>& matrices,
+                                 const std::vector<double>& mach, const std::vector<double>& k,
+                                 double refc, const std::string& source) {
+  if (matrices.size() != mach.size() * k.size())
+    throw InputError(source + ": found " + std::to_string(matrices.size()) +
+                     " QHH matrices, expected " + std::to_string(mach.size()) + " Mach x " +
+                     std::to_string(k.size()) + " k = " + std::to_string(mach.size() * k.size()) +
+                     " (one per MKAERO pair); check the k and Mach lists");
+  GafSet set;
+  std::size_t n = 0;
+  for (double m : mach) {
+    GafTable t;
+    t.mach = m;
+    t.reference_length = refc;
+    t.reference_kind = ReferenceLength::chord;
+    t.source = source;
+    std::vector<std::pair<double, ComplexMatrix>> byk;
+    for (double kk : k) byk.emplace_back(kk, matrices[n++]);
+    // MKAERO1 cards may list k in any order; tables are increasing in k.
+    std::stable_sort(byk.begin(), byk.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    for (auto& [kk, q] : byk) {
+      if (q.rows() != q.cols())
+        throw InputError(source + ": QHH at Mach " + format_double(m) + ", k " + format_double(kk) +
+                         " is " + std::to_string(q.rows()) + " x " + std::to_string(q.cols()) +
+                         ", expected a square modes x modes matrix");
+      t.k.push_back(kk);
+      t.qhh.push_back(q);
+    }
+    set.tables.push_back(std::move(t));
+  }
+  set.validate(source);
+  return set;
+}
+
+namespace {
+
+// Bulk-data cards of a deck (free or small field; continuations), following INCLUDEs.
+void collect_cards(const fs::path& file, std::vector<std::vector<std::string>>& cards, int depth) {
+  if (depth > 10) throw InputError(file.string() + ": INCLUDE nested too deeply");
+  std::ifstream in(file);
+  if (!in) throw InputError(file.string() + ": cannot open");
+  std::string line;
+  auto fields_of = [](const std::string& l) {
+    std::vector<std::string> f;
+    if (l.find(',') != std::string::npos) {
+      std::stringstream ss(l);
+      std::string x;
+      while (std::getline(ss, x, ',')) f.push_back(x);
+    } else {
+      for (std::size_t i = 0; i < l.size(); i += 8) f.push_back(l.substr(i, 8));
+    }
+    for (auto& x : f) {
+      const auto b = x.find_first_not_of(" \t\r"), e = x.find_last_not_of(" \t\r");
+      x = b == std::string::npos ? "" : x.substr(b, e - b + 1);
+    }
+    return f;
+  };
+  while (std::getline(in, line)) {
+    if (auto d = line.find('$'); d != std::string::npos) line.erase(d);
+    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    std::string upper = line;
+    std::transform(upper.begin(), upper.end(), upper.begin(), ::toupper);
+    if (upper.rfind("INCLUDE", 0) == 0) {
+      const auto q1 = line.find('\''), q2 = line.rfind('\'');
+      if (q1 == std::string::npos || q2 == q1)
+        throw InputError(file.string() + ": INCLUDE without a quoted file name");
+      collect_cards(file.parent_path() / line.substr(q1 + 1, q2 - q1 - 1), cards, depth + 1);
+      continue;
+    }
+    auto f = fields_of(line);
+    const bool continuation = line[0] == '+' || line[0] == '*' || line[0] == ' ' || line[0] == ',';
+    if (continuation && !cards.empty()) {
+      // Data fields 2..9 of the continuation follow fields 2..9 of the parent.
+      f.resize(std::max<std::size_t>(f.size(), 10));
+      auto& c = cards.back();
+      c.resize(1 + 8 * ((c.size() - 1 + 7) / 8));
+      c.insert(c.end(), f.begin() + 1, f.begin() + 9);
+    } else {
+      std::transform(f[0].begin(), f[0].end(), f[0].begin(), ::toupper);
+      f.resize(std::max<std::size_t>(f.size(), 10));
+      cards.emplace_back(f.begin(), f.begin() + 9);
+    }
+  }
+}
+
+}  // namespace
+
+NastranAeroCards read_nastran_aero_cards(const fs::path& bdf) {
+  std::vector<std::vector<std::string>> cards;
+  collect_cards(bdf, cards, 0);
+  NastranAeroCards out;
+  std::vector<double> first_machs;
+  bool first = true;
+  auto add = [](std::vector<double>& v, double x) {
+    if (std::find(v.begin(), v.end(), x) == v.end()) v.push_back(x);
+  };
+  for (const auto& c : cards) {
+    if (c[0] == "MKAERO1") {
+      std::vector<double> machs;
+      for (std::size_t i = 1; i < 9 && i < c.size(); ++i) {
+        double m = 0.0;
+        if (!c[i].empty() && parse_double(c[i], m)) machs.push_back(m);
+      }
+      // Only a full Mach x k grid maps onto per-Mach tables in MKAERO order.
+      if (!first && machs != first_machs)
+        throw InputError(bdf.string() + ": MKAERO1 cards with different Mach lists; the (Mach, k) "
+                         "pairs are not a full grid: give the k and Mach lists explicitly");
+      first = false;
+      first_machs = machs;
+      for (double m : machs) add(out.mach, m);
+      for (std::size_t i = 9; i < c.size(); ++i) {
+        double k = 0.0;
+        if (!c[i].empty() && parse_double(c[i], k)) add(out.k, k);
+      }
+    } else if (c[0] == "AERO" && c.size() > 3) {
+      if (!parse_double(c[3], out.refc))
+        throw InputError(bdf.string() + ": AERO card REFC field '" + c[3] + "', expected a number");
+    }
+  }
+  if (out.mach.empty() || out.k.empty())
+    throw InputError(bdf.string() + ": no MKAERO1 card with Mach numbers and reduced frequencies");
+  return out;
+}
+
+}  // namespace ase

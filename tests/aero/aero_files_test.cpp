@@ -1,0 +1,134 @@
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "aero/fit_file.hpp"
+#include "aero/gaf_file.hpp"
+#include "aero/rational_fit.hpp"
+#include "aero/theodorsen.hpp"
+#include "core/error.hpp"
+#include "support/test_support.hpp"
+
+namespace ase {
+namespace {
+
+namespace fs = std::filesystem;
+
+GafTable typical_section() {
+  std::vector<double> k;
+  const StripModel m = read_strip_model(
+      test::source_dir() / "models/typical_section/typical_section_gaf.yaml", &k);
+  return strip_theory_gaf(m, k);
+}
+
+// The one-station strip model is exactly the Theodorsen section matrix (weight 1 m) with the
+// Sears column; checks the strip assembly and the YAML reader together.
+TEST(StripTheory, TypicalSectionEqualsSectionMatrix) {
+  const GafTable t = typical_section();
+  ASSERT_EQ(t.num_modes(), 2);
+  ASSERT_EQ(t.num_controls(), 1);
+  ASSERT_EQ(t.num_gusts(), 1);
+  const SectionGeometry g{1.0, -0.4, 0.6};
+  for (int l = 0; l < t.num_k(); ++l) {
+    const double k = t.k[static_cast<std::size_t>(l)];
+    const Eigen::Matrix3cd T = theodorsen_section_matrix(k, g);
+    const Eigen::Vector3cd s = sears_section_vector(k, g);
+    const ComplexMatrix q = t.all_columns(l);
+    EXPECT_LT((q.leftCols(3) - T.topRows(2)).cwiseAbs().maxCoeff(), 1e-13);
+    EXPECT_LT((q.col(3) - s.head(2)).cwiseAbs().maxCoeff(), 1e-13);
+  }
+}
+
+// Trapezoidal integration over a uniform wing in uniform plunge: Q = span x section value.
+TEST(StripTheory, UniformWingIntegratesTheSpan) {
+  StripModel m;
+  m.reference_semichord = 0.5;
+  for (int i = 0; i <= 4; ++i) m.stations.push_back({1.5 * i, {0.5, -0.2, 1.0}, 0.0, -1.0});
+  m.modes.push_back({"heave", std::vector<double>(5, 1.0), {}, {}});
+  const GafTable t = strip_theory_gaf(m, {0.0, 0.3});
+  const auto T = theodorsen_section_matrix(0.3, {0.5, -0.2, 1.0});
+  EXPECT_NEAR(std::abs(t.qhh[1](0, 0) - 6.0 * T(0, 0)), 0.0, 1e-12);
+  m.modes[0].w.pop_back();
+  EXPECT_THROW(strip_theory_gaf(m, {0.0}), InputError);
+}
+
+TEST(FitFile, RoundTripIsBitForBit) {
+  const GafTable t = typical_section();
+  for (auto method : {FitMethod::roger, FitMethod::minimum_state}) {
+    FitOptions o;
+    o.method = method;
+    o.lags = {0.1, 0.4, 1.1};
+    o.gust_lags = {0.2, 0.9};
+    const RationalFit f = fit_rational(t, o);
+    const fs::path p = test::temp_dir() / "fit.yaml";
+    write_rational_fit(f, p, {"typical", 1.0, 0.5});
+    const RationalFit g = read_rational_fit(p);
+    EXPECT_EQ(g.method, f.method);
+    EXPECT_EQ(g.A0, f.A0);
+    EXPECT_EQ(g.A1, f.A1);
+    EXPECT_EQ(g.A2, f.A2);
+    EXPECT_EQ(g.lags, f.lags);
+    EXPECT_EQ(g.gust_lags, f.gust_lags);
+    EXPECT_EQ(g.mode_names, f.mode_names);
+    EXPECT_EQ(g.gust_names, f.gust_names);
+    EXPECT_EQ(g.at_k(0.37), f.at_k(0.37));
+    EXPECT_EQ(g.num_aero_states(), f.num_aero_states());
+  }
+}
+
+TEST(GafFile, WriteReadRoundTrip) {
+  GafSet s;
+  s.tables.push_back(typical_section());
+  const fs::path p = test::temp_dir() / "gaf.yaml";
+  write_gaf_set(s, p);
+  const GafSet r = read_gaf_source(p);
+  ASSERT_EQ(r.tables.size(), 1u);
+  EXPECT_EQ(r.tables[0].k, s.tables[0].k);
+  EXPECT_EQ(r.tables[0].gust_names, s.tables[0].gust_names);
+  for (int l = 0; l < s.tables[0].num_k(); ++l)
+    EXPECT_EQ(r.tables[0].all_columns(l), s.tables[0].all_columns(l));
+}
+
+TEST(GafFile, BadFileNamesLineAndKey) {
+  const fs::path p = test::temp_dir() / "bad.yaml";
+  {
+    std::ofstream out(p);
+    out << "asekit_gaf: 1\nstrip_theory:\n  reference_semichord: abc\n  k: [0]\n";
+  }
+  try {
+    read_gaf_source(p);
+    FAIL();
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("line 3"), std::string::npos) << m;
+    EXPECT_NE(m.find("reference_semichord"), std::string::npos) << m;
+  }
+}
+
+// MKAERO1 and AERO of the BAH deck (../shared/data/nastran): Mach 0 and 0.2, 15 k, REFC 4.
+TEST(NastranCards, BahDeck) {
+  const fs::path deck = test::shared_data_dir() / "nastran/bah_plane_qhh.bdf";
+  if (!fs::exists(deck)) GTEST_SKIP() << "no " << deck;
+  const NastranAeroCards c = read_nastran_aero_cards(deck);
+  EXPECT_EQ(c.mach, (std::vector<double>{0.0, 0.2}));
+  ASSERT_EQ(c.k.size(), 15u);
+  EXPECT_DOUBLE_EQ(c.k.front(), 0.001);
+  EXPECT_DOUBLE_EQ(c.k[8], 2.0);
+  EXPECT_DOUBLE_EQ(c.k.back(), 10.0);
+  EXPECT_DOUBLE_EQ(c.refc, 4.0);
+}
+
+TEST(NastranCards, MatrixCountMustMatchTheLists) {
+  std::vector<ComplexMatrix> q(29, ComplexMatrix::Identity(3, 3));
+  std::vector<double> k(15);
+  for (int i = 0; i < 15; ++i) k[static_cast<std::size_t>(i)] = 0.1 * (i + 1);
+  EXPECT_THROW(gaf_set_from_qhh_matrices(q, {0.0, 0.2}, k, 4.0, "x.op4"), InputError);
+  q.push_back(ComplexMatrix::Identity(3, 3));
+  const GafSet s = gaf_set_from_qhh_matrices(q, {0.0, 0.2}, k, 4.0, "x.op4");
+  EXPECT_DOUBLE_EQ(s.tables[1].semichord(), 2.0);
+  q[3] = ComplexMatrix::Zero(3, 2);
+  EXPECT_THROW(gaf_set_from_qhh_matrices(q, {0.0, 0.2}, k, 4.0, "x.op4"), InputError);
+}
+
+}  // namespace
+}  // namespace ase
