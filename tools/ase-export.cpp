@@ -34,6 +34,16 @@ AnyModel apply_selection(const AnyModel& model, const std::string& source, const
   return select(as_state_space(model, source), in, out, dist);
 }
 
+/// A model kind the target format cannot hold is converted when that loses nothing but the form:
+/// second order -> state space, a periodic model of one sample -> that sample.
+AnyModel fit_to_format(AnyModel model, const ModelFormat& target, const std::string& source) {
+  if (std::holds_alternative<SecondOrderModel>(model) && !target.second_order)
+    return as_state_space(model, source);
+  if (const auto* p = std::get_if<PeriodicStateSpace>(&model); p && !target.periodic && p->num_samples() == 1)
+    return p->sample(0);
+  return model;
+}
+
 std::string summary(const AnyModel& model) {
   auto counts = [](const StateSpace& s) {
     return std::to_string(s.num_states()) + " states, " + std::to_string(s.num_inputs()) +
@@ -75,8 +85,9 @@ int main(int argc, char** argv) {
   return ase::tool::run(app, argc, argv, [&] {
     std::vector<std::filesystem::path> paths(inputs.begin(), inputs.end());
     const ModelFormat& target = format_for(output, true);  // fail before reading large inputs
-    const AnyModel model =
-        apply_selection(read_models(paths), inputs.front(), in_sel, out_sel, dist_sel);
+    const AnyModel model = fit_to_format(
+        apply_selection(read_models(paths), inputs.front(), in_sel, out_sel, dist_sel), target,
+        inputs.front());
     write_model(model, output);
     if (!quiet)
       std::cout << "ase-export: wrote " << output << " (" << target.name << "): " << summary(model)

@@ -46,7 +46,8 @@ std::string read_text(const fs::path& p) {
 }
 
 CommandResult run_tool(const std::string& tool, const std::string& args) {
-  const fs::path dir = temp_dir() / "cmd";
+  // Not temp_dir(): that empties the calling test's folder, which holds the tool's input files.
+  const fs::path dir = fs::temp_directory_path() / ("asekit-test-" + std::to_string(::getpid())) / "cmd";
   fs::create_directories(dir);
   const fs::path out = dir / "stdout", err = dir / "stderr";
   const std::string cmd = "'" + (bin_dir() / tool).string() + "' " + args + " >'" + out.string() +

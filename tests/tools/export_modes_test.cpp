@@ -1,0 +1,182 @@
+// ase-export and ase-modes run as a user runs them: exit codes, messages, files written.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "core/interconnect.hpp"
+#include "io/model_file.hpp"
+#include "support/test_support.hpp"
+
+namespace ase {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::HasSubstr;
+
+std::string quoted(const fs::path& p) { return "'" + p.string() + "'"; }
+
+fs::path oscillator() { return test::source_dir() / "models/two_dof_oscillator/two_dof_oscillator.yaml"; }
+
+TEST(AseExportModes, HelpAndVersion) {
+  for (const char* tool : {"ase-export", "ase-modes"}) {
+    const auto help = test::run_tool(tool, "--help");
+    EXPECT_EQ(help.exit_code, 0) << tool;
+    EXPECT_THAT(help.out, HasSubstr("Example:\n  " + std::string(tool))) << tool;
+    EXPECT_THAT(help.out, HasSubstr("Exit status")) << tool;
+    const auto version = test::run_tool(tool, "--version");
+    EXPECT_EQ(version.exit_code, 0) << tool;
+    EXPECT_THAT(version.out, HasSubstr(std::string(tool) + " (asekit) ")) << tool;
+    const auto none = test::run_tool(tool, "");
+    EXPECT_EQ(none.exit_code, 2) << tool;
+    const auto unknown = test::run_tool(tool, "--no-such-option x");
+    EXPECT_EQ(unknown.exit_code, 2) << tool;
+  }
+}
+
+TEST(AseExportModes, ExportListsFormatsInHelp) {
+  const auto help = test::run_tool("ase-export", "--help");
+  for (const auto& f : model_formats())
+    for (const auto& e : f.extensions) EXPECT_THAT(help.out, HasSubstr(e));
+}
+
+TEST(AseExportModes, MissingFileIsBadInput) {
+  const auto r = test::run_tool("ase-modes", "no_such_model.yaml");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "ase-modes: error: no_such_model.yaml: no such file\n");
+  EXPECT_TRUE(r.out.empty());
+}
+
+TEST(AseExportModes, NonNumericYamlIsBadInputWithLine) {
+  const fs::path dir = test::temp_dir();
+  std::ofstream(dir / "bad.yaml") << "matrices:\n  A: [[0, 1], [-4, x]]\n";
+  for (const char* tool : {"ase-modes", "ase-export"}) {
+    const auto r = test::run_tool(tool, quoted(dir / "bad.yaml") + " -o " + quoted(dir / "out.json"));
+    EXPECT_EQ(r.exit_code, 2) << tool;
+    EXPECT_THAT(r.err, HasSubstr("bad.yaml: line 2, column 20: 'matrices/A/1/1': found 'x', expected a number"));
+    EXPECT_FALSE(fs::exists(dir / "out.json")) << tool;
+  }
+}
+
+TEST(AseExportModes, ExportUnknownExtensionAndUnknownSignal) {
+  const fs::path dir = test::temp_dir();
+  auto r = test::run_tool("ase-export", quoted(oscillator()) + " -o " + quoted(dir / "m.xyz"));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("unknown extension '.xyz' for writing; expected one of"));
+  r = test::run_tool("ase-export", quoted(oscillator()) + " -o " + quoted(dir / "m.json") + " --outputs acc3");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("no output matches 'acc3'; closest: 'acc2'"));
+  EXPECT_FALSE(fs::exists(dir / "m.json"));
+}
+
+TEST(AseExportModes, ExportRoundTripThroughEveryWritableFormat) {
+  const fs::path dir = test::temp_dir();
+  const StateSpace reference = read_state_space(oscillator());
+  for (const auto& f : model_formats()) {
+    if (!f.write) continue;
+    const fs::path out = dir / ("m" + f.extensions.front());
+    const auto r = test::run_tool("ase-export", quoted(oscillator()) + " -o " + quoted(out));
+    ASSERT_EQ(r.exit_code, 0) << f.name << ": " << r.err;
+    EXPECT_THAT(r.out, HasSubstr("ase-export: wrote " + out.string() + " (" + f.name + "): "));
+    EXPECT_THAT(r.out, HasSubstr("4 states, 1 inputs, 1 disturbances, 3 outputs"));
+    const StateSpace back = read_state_space(out);
+    // Matrices bit for bit in every format; names wherever the format carries them.
+    EXPECT_EQ(back.A(), reference.A()) << f.name;
+    EXPECT_EQ(back.B(), reference.B()) << f.name;
+    EXPECT_EQ(back.G(), reference.G()) << f.name;
+    EXPECT_EQ(back.C(), reference.C()) << f.name;
+    EXPECT_EQ(back.D(), reference.D()) << f.name;
+    EXPECT_EQ(back.H(), reference.H()) << f.name;
+    if (f.carries_signals) {
+      EXPECT_TRUE(identical(back, reference)) << f.name;
+    }
+  }
+}
+
+TEST(AseExportModes, ExportSelectsSignalsByPattern) {
+  const fs::path dir = test::temp_dir();
+  const auto r = test::run_tool("ase-export", quoted(oscillator()) + " -o " + quoted(dir / "m.yaml") +
+                                                  " --outputs 'acc*,disp1' --disturbances ''");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("state space, 4 states, 1 inputs, 1 disturbances, 2 outputs"));
+  const StateSpace expected = select(read_state_space(oscillator()), "", "acc*,disp1");
+  EXPECT_TRUE(identical(read_state_space(dir / "m.yaml"), expected));
+}
+
+std::vector<std::vector<std::string>> parse_csv(const std::string& text) {
+  std::vector<std::vector<std::string>> rows;
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line)) {
+    std::vector<std::string> row;
+    std::string field;
+    bool quoted_field = false;
+    for (char c : line) {
+      if (c == '"') quoted_field = !quoted_field;
+      else if (c == ',' && !quoted_field) row.push_back(std::exchange(field, ""));
+      else field += c;
+    }
+    row.push_back(field);
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+TEST(AseExportModes, ModesCsvOfTheTwoMassOscillatorMatchesTheAnalyticModes) {
+  // models/two_dof_oscillator/README.md: omega^2 = 0.5, 2; zeta_i = 0.1/(2 w_i) + 0.02 w_i / 2.
+  const fs::path dir = test::temp_dir();
+  const auto r = test::run_tool("ase-modes", quoted(oscillator()) + " -o " + quoted(dir / "modes.csv"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto rows = parse_csv(test::read_text(dir / "modes.csv"));
+  ASSERT_EQ(rows.size(), 3u);
+  EXPECT_EQ(rows[0], (std::vector<std::string>{"mode", "eigenvalue", "real", "imag", "freq_hz",
+                                               "damped_freq_hz", "damping", "dominant_states"}));
+  const double pi = 3.14159265358979323846;
+  for (int i = 0; i < 2; ++i) {
+    const double w = std::sqrt(i == 0 ? 0.5 : 2.0), z = 0.1 / (2 * w) + 0.02 * w / 2;
+    const auto& row = rows[static_cast<size_t>(i + 1)];
+    ASSERT_EQ(row.size(), 8u);
+    EXPECT_NEAR(std::stod(row[2]), -z * w, 1e-13);
+    EXPECT_NEAR(std::stod(row[3]), w * std::sqrt(1 - z * z), 1e-13);
+    EXPECT_NEAR(std::stod(row[4]), w / (2 * pi), 1e-13);
+    EXPECT_NEAR(std::stod(row[5]), w * std::sqrt(1 - z * z) / (2 * pi), 1e-13);
+    EXPECT_NEAR(std::stod(row[6]), z, 1e-13);
+  }
+  // Mode 1 has shape [1, 2]: mass 2 dominates; mode 2 has shape [1, -1] with M = diag(2, 1):
+  // participation of q1 is 2/3.
+  EXPECT_THAT(rows[1][7], testing::StartsWith("q2"));
+  EXPECT_THAT(rows[2][7], testing::StartsWith("q1"));
+}
+
+TEST(AseExportModes, ModesJsonAndTableAgree) {
+  const auto j = test::run_tool("ase-modes", quoted(oscillator()) + " --format json");
+  ASSERT_EQ(j.exit_code, 0) << j.err;
+  const auto doc = nlohmann::json::parse(j.out);
+  EXPECT_EQ(doc["states"], 4);
+  ASSERT_EQ(doc["modes"].size(), 2u);
+  EXPECT_NEAR(doc["modes"][1]["freq_hz"].get<double>(), std::sqrt(2.0) / (2 * 3.14159265358979323846), 1e-13);
+  EXPECT_EQ(doc["modes"][0]["dominant_states"][0]["state"], "q2");
+  const auto t = test::run_tool("ase-modes", quoted(oscillator()));
+  ASSERT_EQ(t.exit_code, 0);
+  EXPECT_THAT(t.out, HasSubstr("4 states, 2 modes"));
+  EXPECT_THAT(t.out, HasSubstr("0.225079"));
+}
+
+TEST(AseExportModes, ModesOfAnOpenFastFile) {
+  const fs::path lin = test::shared_data_dir() / "openfast/nrel5mw_bladeonly.1.lin";
+  if (!fs::exists(lin)) GTEST_SKIP() << "no shared data at " << lin;
+  const auto r = test::run_tool("ase-modes", quoted(lin) + " --format csv");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto rows = parse_csv(r.out);
+  ASSERT_EQ(rows.size(), 4u);  // 6 states: three blade modes
+  // Sanity only: the first flapwise mode of the NREL 5-MW blade is about 0.67 Hz (compare
+  // Jonkman et al. 2009, NREL/TP-500-38060, table 9-1, 1st blade flap modes of the turbine).
+  EXPECT_NEAR(std::stod(rows[1][4]), 0.67, 0.02);
+  EXPECT_THAT(rows[1][7], HasSubstr("BF"));
+}
+
+}  // namespace
+}  // namespace ase
