@@ -1,0 +1,56 @@
+#!/usr/bin/env bash
+# The asekit demo (make demo): export a bundled model to MATLAB .mat and CSV, print its modes.
+#   bash examples/demo/run.sh BIN_DIR OUT_DIR
+# Each step is one tool call; the checks at the end make the script fail when a result is wrong.
+# Later issues add steps here (keep it a flat list).
+set -euo pipefail
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+root="$(cd "$here/../.." && pwd)"
+bin="$(cd "${1:?usage: run.sh BIN_DIR OUT_DIR}" && pwd)"
+mkdir -p "${2:?usage: run.sh BIN_DIR OUT_DIR}"
+out="$(cd "$2" && pwd)"
+turbine="$root/models/nrel5mw_parked/nrel5mw_parked.lin"
+oscillator="$root/models/two_dof_oscillator/two_dof_oscillator.yaml"
+fail() { echo "demo: FAILED: $*" >&2; exit 1; }
+
+echo "== 1. NREL 5-MW parked turbine (OpenFAST .lin) -> MATLAB .mat and CSV"
+"$bin/ase-export" "$turbine" -o "$out/nrel5mw_parked.mat"
+"$bin/ase-export" "$turbine" -o "$out/nrel5mw_parked.csv"
+
+echo "== 2. Its modes (natural frequency, damping ratio, dominant states)"
+"$bin/ase-modes" "$turbine"
+"$bin/ase-modes" "$turbine" -o "$out/nrel5mw_parked_modes.csv"
+
+echo "== 3. The modes again, from the exported .mat and CSV files"
+"$bin/ase-modes" "$out/nrel5mw_parked.mat" -o "$out/nrel5mw_parked_modes_from_mat.csv"
+"$bin/ase-modes" "$out/nrel5mw_parked.csv" -o "$out/nrel5mw_parked_modes_from_csv.csv"
+
+echo "== 4. Two-mass oscillator (YAML second-order model) -> .mat, modes as JSON"
+"$bin/ase-export" "$oscillator" -o "$out/two_dof_oscillator.mat"
+"$bin/ase-modes" "$oscillator" --format json -o "$out/two_dof_oscillator_modes.json"
+
+echo "== checks"
+for f in nrel5mw_parked.mat nrel5mw_parked.csv nrel5mw_parked_modes.csv two_dof_oscillator.mat \
+         two_dof_oscillator_modes.json; do
+  [ -s "$out/$f" ] || fail "$out/$f missing or empty"
+done
+# Lossless exchange: the exported files give the very same modes, digit for digit.
+cmp -s "$out/nrel5mw_parked_modes.csv" "$out/nrel5mw_parked_modes_from_mat.csv" ||
+  fail ".mat export changed the modes"
+cmp -s "$out/nrel5mw_parked_modes.csv" "$out/nrel5mw_parked_modes_from_csv.csv" ||
+  fail "CSV export changed the modes"
+# 30 states: one real yaw pair plus 14 oscillatory modes = 16 rows; first tower fore-aft and
+# side-side modes near 0.32 Hz (models/nrel5mw_parked/README.md).
+/usr/bin/python3 - "$out/nrel5mw_parked_modes.csv" "$out/two_dof_oscillator_modes.json" <<'PY'
+import csv, json, math, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+assert len(rows) == 16, f"expected 16 modes, got {len(rows)}"
+tower = [float(r["freq_hz"]) for r in rows if "ED_TFA1" in r["dominant_states"] or "ED_TSS1" in r["dominant_states"]]
+assert any(abs(f - 0.324) < 0.01 for f in tower) and any(abs(f - 0.314) < 0.01 for f in tower), tower
+modes = json.load(open(sys.argv[2]))["modes"]
+w = [math.sqrt(0.5), math.sqrt(2.0)]
+for m, wi in zip(modes, w):
+    assert abs(m["freq_hz"] - wi / (2 * math.pi)) < 1e-12, m
+    assert abs(m["damping"] - (0.1 / (2 * wi) + 0.02 * wi / 2)) < 1e-12, m
+PY
+echo "demo: all results in $out"
