@@ -17,10 +17,26 @@ namespace fs = std::filesystem;
 
 namespace {
 
-enum Column { kRecord, kRole, kName, kUnit, kDescription, kFrame, kBlade, kOrder, kKind, kFirstOrder, kValue, kFile, kRows, kCols, kColumns };
+enum Column {
+  kRecord,
+  kRole,
+  kName,
+  kUnit,
+  kDescription,
+  kFrame,
+  kBlade,
+  kOrder,
+  kKind,
+  kFirstOrder,
+  kValue,
+  kFile,
+  kRows,
+  kCols,
+  kColumns
+};
 constexpr std::array<const char*, kColumns> column_names = {
-    "record", "role", "name", "unit", "description", "frame", "blade", "derivative_order", "kind",
-    "first_order", "value", "file", "rows", "cols"};
+    "record",           "role", "name",        "unit",  "description", "frame", "blade",
+    "derivative_order", "kind", "first_order", "value", "file",        "rows",  "cols"};
 
 using Row = std::array<std::string, kColumns>;
 
@@ -38,7 +54,8 @@ struct IndexWriter {
   fs::path index;
   std::vector<Row> rows;
 
-  void signals(const std::string& role, const SignalList& list, const std::vector<bool>* first_order = nullptr) {
+  void signals(const std::string& role, const SignalList& list,
+               const std::vector<bool>* first_order = nullptr) {
     for (size_t i = 0; i < list.size(); ++i) {
       const Signal& s = list[i];
       Row r;
@@ -75,7 +92,8 @@ struct IndexWriter {
     }
   }
   void matrix(const std::string& name, const Matrix& m, const std::string& role = "") {
-    const std::string file = index.stem().string() + "_" + name + (role.empty() ? "" : "_" + role) + ".csv";
+    const std::string file =
+        index.stem().string() + "_" + name + (role.empty() ? "" : "_" + role) + ".csv";
     try {
       require_finite(m, name);
     } catch (const InputError& e) {
@@ -91,7 +109,8 @@ struct IndexWriter {
     r[kCols] = std::to_string(m.cols());
     rows.push_back(r);
   }
-  void record(const std::string& record, const std::string& role, const std::string& name, const std::string& value) {
+  void record(const std::string& record, const std::string& role, const std::string& name,
+              const std::string& value) {
     Row r;
     r[kRecord] = record;
     r[kRole] = role;
@@ -148,10 +167,9 @@ void write_csv_model(const AnyModel& model, const fs::path& index) {
     w.signals("disturbance", m.disturbances);
     w.signals("output", m.outputs);
     w.op(m.op, "");
-    const std::pair<const char*, const Matrix*> mats[] = {{"M", &m.M},   {"Cd", &m.Cd}, {"K", &m.K},
-                                                          {"F", &m.F},   {"Fw", &m.Fw}, {"Cq", &m.Cq},
-                                                          {"Cv", &m.Cv}, {"Ca", &m.Ca}, {"Du", &m.Du},
-                                                          {"Dw", &m.Dw}};
+    const std::pair<const char*, const Matrix*> mats[] = {
+        {"M", &m.M},   {"Cd", &m.Cd}, {"K", &m.K},   {"F", &m.F},   {"Fw", &m.Fw},
+        {"Cq", &m.Cq}, {"Cv", &m.Cv}, {"Ca", &m.Ca}, {"Du", &m.Du}, {"Dw", &m.Dw}};
     for (const auto& [name, mat] : mats) w.matrix(name, *mat);
   } else {
     const auto& p = std::get<PeriodicStateSpace>(model);
@@ -202,14 +220,19 @@ struct IndexReader {
           std::string header;
           for (size_t c = 0; c < fields.size(); ++c) header += (c ? "," : "") + fields[c];
           std::string expected;
-          for (size_t c = 0; c < kColumns; ++c) expected += (c ? "," : "") + std::string(column_names[c]);
+          for (size_t c = 0; c < kColumns; ++c)
+            expected += (c ? "," : "") + std::string(column_names[c]);
           if (header != expected)
-            fail(1, "found '" + header.substr(0, 80) + "', expected the asekit CSV model header '" + expected +
-                        "' (a CSV file of one matrix is read through a model file's {file: NAME.csv})");
+            fail(
+                1,
+                "found '" + header.substr(0, 80) + "', expected the asekit CSV model header '" +
+                    expected +
+                    "' (a CSV file of one matrix is read through a model file's {file: NAME.csv})");
           rows.push_back({});  // header placeholder
         } else {
           if (fields.size() != kColumns)
-            fail(record_line, "has " + std::to_string(fields.size()) + " fields, expected " + std::to_string(kColumns));
+            fail(record_line, "has " + std::to_string(fields.size()) + " fields, expected " +
+                                  std::to_string(kColumns));
           IndexRow r;
           for (size_t c = 0; c < kColumns; ++c) r.f[c] = fields[c];
           r.line = record_line;
@@ -254,13 +277,15 @@ struct IndexReader {
     double v;
     if (!parse_double(r.f[c], v))
       fail(r.line, std::string(column_names[c]) + " '" + r.f[c] + "' is not a number");
-    if (!std::isfinite(v)) fail(r.line, std::string(column_names[c]) + " is " + r.f[c] + ", expected a finite number");
+    if (!std::isfinite(v))
+      fail(r.line, std::string(column_names[c]) + " is " + r.f[c] + ", expected a finite number");
     return v;
   }
   int integer(const IndexRow& r, Column c) const {
     const double v = number(r, c);
     if (v != std::floor(v) || v < 0 || v > 1e9)
-      fail(r.line, std::string(column_names[c]) + " '" + r.f[c] + "' is not a non-negative integer");
+      fail(r.line,
+           std::string(column_names[c]) + " '" + r.f[c] + "' is not a non-negative integer");
     return static_cast<int>(v);
   }
 
@@ -279,7 +304,8 @@ struct IndexReader {
     s.blade = r.f[kBlade].empty() ? 0 : integer(r, kBlade);
     s.derivative_order = r.f[kOrder].empty() ? 0 : integer(r, kOrder);
     if (s.frame == Frame::rotating && s.blade < 1)
-      fail(r.line, "signal '" + s.name + "' is in the rotating frame but has blade " + r.f[kBlade] + ", expected 1..N");
+      fail(r.line, "signal '" + s.name + "' is in the rotating frame but has blade " + r.f[kBlade] +
+                       ", expected 1..N");
     return s;
   }
 
@@ -294,9 +320,9 @@ struct IndexReader {
     }
     const int rows_ = integer(r, kRows), cols_ = integer(r, kCols);
     if (m.rows() != rows_ || m.cols() != cols_)
-      fail(r.line, "matrix '" + r.f[kName] + "' in " + file.string() + " is " + std::to_string(m.rows()) + " x " +
-                       std::to_string(m.cols()) + ", the index says " + std::to_string(rows_) + " x " +
-                       std::to_string(cols_));
+      fail(r.line, "matrix '" + r.f[kName] + "' in " + file.string() + " is " +
+                       std::to_string(m.rows()) + " x " + std::to_string(m.cols()) +
+                       ", the index says " + std::to_string(rows_) + " x " + std::to_string(cols_));
     return m;
   }
 };
@@ -323,8 +349,10 @@ AnyModel read_csv_model(const fs::path& index) {
       kind = row.f[kName];
       model_line = row.line;
     } else if (rec == "signal") {
-      if (role != "state" && role != "input" && role != "disturbance" && role != "output" && role != "dof")
-        r.fail(row.line, "signal role '" + role + "', expected state, input, disturbance, output or dof");
+      if (role != "state" && role != "input" && role != "disturbance" && role != "output" &&
+          role != "dof")
+        r.fail(row.line,
+               "signal role '" + role + "', expected state, input, disturbance, output or dof");
       signals[role].push_back(r.signal(row));
       if (role == "dof") first_order.push_back(row.f[kFirstOrder] == "1");
     } else if (rec == "parameter") {
@@ -333,16 +361,20 @@ AnyModel read_csv_model(const fs::path& index) {
       ops[role].set_info(row.f[kName], row.f[kValue]);
     } else if (rec == "matrix") {
       auto& slot = mats[role];
-      if (slot.count(row.f[kName])) r.fail(row.line, "matrix '" + row.f[kName] + "' is listed twice");
+      if (slot.count(row.f[kName]))
+        r.fail(row.line, "matrix '" + row.f[kName] + "' is listed twice");
       slot[row.f[kName]] = r.matrix(row);
     } else if (rec == "rotor_speed") {
       rotor_speed = r.number(row, kValue);
     } else if (rec == "sample") {
       if (role != std::to_string(samples.size() + 1))
-        r.fail(row.line, "sample '" + role + "', expected " + std::to_string(samples.size() + 1) + " (in order)");
+        r.fail(row.line, "sample '" + role + "', expected " + std::to_string(samples.size() + 1) +
+                             " (in order)");
       samples.emplace_back(role, r.number(row, kValue));
     } else {
-      r.fail(row.line, "record '" + rec + "', expected model, signal, parameter, info, matrix, rotor_speed or sample");
+      r.fail(row.line,
+             "record '" + rec +
+                 "', expected model, signal, parameter, info, matrix, rotor_speed or sample");
     }
   }
   auto get = [&](const std::string& role, const char* name) {
@@ -360,9 +392,12 @@ AnyModel read_csv_model(const fs::path& index) {
     }
   };
   auto state_space = [&](const std::string& role, const OperatingPoint& op) {
-    if (!mats[role].count("A")) throw InputError(index.string() + ": no matrix 'A'" + (role.empty() ? "" : " for sample " + role));
-    return StateSpace(get(role, "A"), get(role, "B"), get(role, "G"), get(role, "C"), get(role, "D"), get(role, "H"),
-                      signals["state"], signals["input"], signals["disturbance"], signals["output"], op);
+    if (!mats[role].count("A"))
+      throw InputError(index.string() + ": no matrix 'A'" +
+                       (role.empty() ? "" : " for sample " + role));
+    return StateSpace(get(role, "A"), get(role, "B"), get(role, "G"), get(role, "C"),
+                      get(role, "D"), get(role, "H"), signals["state"], signals["input"],
+                      signals["disturbance"], signals["output"], op);
   };
   if (kind == "state_space") return located([&] { return AnyModel(state_space("", ops[""])); });
   if (kind == "second_order") {
@@ -399,7 +434,9 @@ AnyModel read_csv_model(const fs::path& index) {
       return AnyModel(PeriodicStateSpace(std::move(ss), std::move(az), rotor_speed));
     });
   }
-  if (model_line == 0) throw InputError(index.string() + ": no 'model' record (expected model,,state_space|second_order|periodic)");
+  if (model_line == 0)
+    throw InputError(index.string() +
+                     ": no 'model' record (expected model,,state_space|second_order|periodic)");
   r.fail(model_line, "model kind '" + kind + "', expected state_space, second_order or periodic");
 }
 

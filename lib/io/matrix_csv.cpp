@@ -76,7 +76,8 @@ Matrix read_matrix_csv(const fs::path& path) {
                      " x " + std::to_string(nc));
   Matrix m(nr, rows.empty() && shape_cols >= 0 ? shape_cols : nc);
   for (Eigen::Index i = 0; i < nr; ++i)
-    for (Eigen::Index j = 0; j < nc; ++j) m(i, j) = rows[static_cast<size_t>(i)][static_cast<size_t>(j)];
+    for (Eigen::Index j = 0; j < nc; ++j)
+      m(i, j) = rows[static_cast<size_t>(i)][static_cast<size_t>(j)];
   return m;
 }
 

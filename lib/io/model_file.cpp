@@ -17,18 +17,35 @@ namespace fs = std::filesystem;
 
 const std::vector<ModelFormat>& model_formats() {
   static const std::vector<ModelFormat> formats = {
-      {"yaml", {".yaml", ".yml"}, "asekit model file (docs/model-format.md)", read_yaml_model,
+      {"yaml",
+       {".yaml", ".yml"},
+       "asekit model file (docs/model-format.md)",
+       read_yaml_model,
        write_yaml_model},
       {"json", {".json"}, "metadata and matrices for scripts", read_json_model, write_json_model},
-      {"mat", {".mat"}, "MATLAB/Octave level-5 .mat (matrices, cell arrays of names, structs)",
-       read_mat_model, write_mat_model},
-      {"csv", {".csv"}, "CSV index of signals and operating point plus one CSV per matrix",
-       read_csv_model, write_csv_model},
-      {"op4", {".op4"}, "Nastran OUTPUT4 text: real matrices A, B, C, D (G, H); no signal names",
-       read_op4_model, write_op4_model, /*carries_signals=*/false, /*second_order=*/false,
+      {"mat",
+       {".mat"},
+       "MATLAB/Octave level-5 .mat (matrices, cell arrays of names, structs)",
+       read_mat_model,
+       write_mat_model},
+      {"csv",
+       {".csv"},
+       "CSV index of signals and operating point plus one CSV per matrix",
+       read_csv_model,
+       write_csv_model},
+      {"op4",
+       {".op4"},
+       "Nastran OUTPUT4 text: real matrices A, B, C, D (G, H); no signal names",
+       read_op4_model,
+       write_op4_model,
+       /*carries_signals=*/false,
+       /*second_order=*/false,
        /*periodic=*/false},
-      {"openfast", {".lin"}, "OpenFAST linearization file (read only)",
-       [](const fs::path& p) { return AnyModel(read_openfast_lin(p)); }, {}},
+      {"openfast",
+       {".lin"},
+       "OpenFAST linearization file (read only)",
+       [](const fs::path& p) { return AnyModel(read_openfast_lin(p)); },
+       {}},
   };
   return formats;
 }
@@ -70,9 +87,10 @@ AnyModel read_models(const std::vector<fs::path>& paths) {
       if (!fs::exists(p)) throw InputError(p.string() + ": no such file");
     return read_openfast_lin_set(paths);
   }
-  throw InputError("several files can only be read together as OpenFAST .lin files of one "
-                   "operating point; got " + std::to_string(paths.size()) + " files starting with " +
-                   paths.front().string());
+  throw InputError(
+      "several files can only be read together as OpenFAST .lin files of one "
+      "operating point; got " +
+      std::to_string(paths.size()) + " files starting with " + paths.front().string());
 }
 
 StateSpace as_state_space(const AnyModel& model, const std::string& source) {
@@ -85,7 +103,9 @@ StateSpace as_state_space(const AnyModel& model, const std::string& source) {
                    "MBC with ase-periodic first)");
 }
 
-StateSpace read_state_space(const fs::path& path) { return as_state_space(read_model(path), path.string()); }
+StateSpace read_state_space(const fs::path& path) {
+  return as_state_space(read_model(path), path.string());
+}
 
 void write_model(const AnyModel& model, const fs::path& path) {
   format_for(path, true).write(model, path);

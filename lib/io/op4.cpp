@@ -16,7 +16,9 @@ namespace fs = std::filesystem;
 using cd = std::complex<double>;
 
 Matrix Op4Matrix::real() const {
-  if (is_complex()) throw InputError("OP4 matrix '" + name + "' is complex (type " + std::to_string(type) + "), expected a real matrix");
+  if (is_complex())
+    throw InputError("OP4 matrix '" + name + "' is complex (type " + std::to_string(type) +
+                     "), expected a real matrix");
   return values.real();
 }
 
@@ -89,10 +91,13 @@ struct Op4Reader {
         const std::string_view field = std::string_view(l).substr(a, static_cast<size_t>(width));
         double v = 0;
         if (!parse_fortran_real(field, v))
-          fail(pos, where + ": field " + std::to_string(k) + " '" + std::string(field) + "' is not a number (fields are " +
-                        std::to_string(width) + " characters wide by the header's format)");
+          fail(pos, where + ": field " + std::to_string(k) + " '" + std::string(field) +
+                        "' is not a number (fields are " + std::to_string(width) +
+                        " characters wide by the header's format)");
         if (single) v = static_cast<double>(static_cast<float>(v));
-        if (!std::isfinite(v)) fail(pos, where + ": field " + std::to_string(k) + " '" + trim(field) + "', expected a finite number");
+        if (!std::isfinite(v))
+          fail(pos, where + ": field " + std::to_string(k) + " '" + trim(field) +
+                        "', expected a finite number");
         out.push_back(v);
       }
       ++pos;
@@ -104,13 +109,16 @@ struct Op4Reader {
     const size_t header = pos++;
     const std::string& h = lines[header];
     if (h.size() < 33)
-      fail(header, "found '" + trim(h) + "', expected a matrix header 'NCOL NROW NFORM NTYPE NAME FORMAT' (4I8, A8, A)");
+      fail(header,
+           "found '" + trim(h) +
+               "', expected a matrix header 'NCOL NROW NFORM NTYPE NAME FORMAT' (4I8, A8, A)");
     long v[4];
     for (int k = 0; k < 4; ++k) {
       const std::string f = trim(std::string_view(h).substr(static_cast<size_t>(8 * k), 8));
       char* end = nullptr;
       v[k] = std::strtol(f.c_str(), &end, 10);
-      if (f.empty() || *end != '\0') fail(header, "header field " + std::to_string(k + 1) + " '" + f + "' is not an integer");
+      if (f.empty() || *end != '\0')
+        fail(header, "header field " + std::to_string(k + 1) + " '" + f + "' is not an integer");
     }
     Op4Matrix m;
     m.name = trim(std::string_view(h).substr(32, 8));
@@ -118,38 +126,47 @@ struct Op4Reader {
     static const std::regex format(R"((?:[0-9]+P,)?([0-9]+)[EeDd]([0-9]+)\.([0-9]+))");
     std::smatch fm;
     if (!std::regex_search(fmt, fm, format))
-      fail(header, "matrix '" + m.name + "': format '" + fmt + "', expected a Fortran format like 1P,5E16.9");
+      fail(header, "matrix '" + m.name + "': format '" + fmt +
+                       "', expected a Fortran format like 1P,5E16.9");
     const int width = std::stoi(fm[2].str());
     const long ncol = v[0], nrow = std::labs(v[1]);
     const bool bigmat = v[1] < 0;
     m.form = static_cast<int>(v[2]);
     m.type = static_cast<int>(v[3]);
     if (m.type < 1 || m.type > 4)
-      fail(header, "matrix '" + m.name + "': type " + std::to_string(m.type) + ", expected 1 (real single), 2 (real double), 3 (complex single) or 4 (complex double)");
+      fail(header, "matrix '" + m.name + "': type " + std::to_string(m.type) +
+                       ", expected 1 (real single), 2 (real double), 3 (complex single) or 4 "
+                       "(complex double)");
     if (ncol < 0) fail(header, "matrix '" + m.name + "': " + std::to_string(ncol) + " columns");
     const bool single = !m.is_double();
-    const int npt = m.is_complex() ? 2 : 1;   // numbers per entry
-    const int wpn = single ? 1 : 2;           // words per number
+    const int npt = m.is_complex() ? 2 : 1;  // numbers per entry
+    const int wpn = single ? 1 : 2;          // words per number
     m.values = ComplexMatrix::Zero(nrow, ncol);
-    auto put = [&](long row0, long col, const std::vector<double>& x, size_t line, const std::string& where) {
-      if (x.size() % static_cast<size_t>(npt) != 0) fail(line, where + ": odd number of values for a complex matrix");
+    auto put = [&](long row0, long col, const std::vector<double>& x, size_t line,
+                   const std::string& where) {
+      if (x.size() % static_cast<size_t>(npt) != 0)
+        fail(line, where + ": odd number of values for a complex matrix");
       const long n = static_cast<long>(x.size()) / npt;
       if (row0 < 1 || row0 - 1 + n > nrow)
-        fail(line, where + ": rows " + std::to_string(row0) + " to " + std::to_string(row0 + n - 1) + " outside the " +
-                       std::to_string(nrow) + " rows of the matrix");
+        fail(line, where + ": rows " + std::to_string(row0) + " to " +
+                       std::to_string(row0 + n - 1) + " outside the " + std::to_string(nrow) +
+                       " rows of the matrix");
       for (long k = 0; k < n; ++k)
-        m.values(row0 - 1 + k, col - 1) = npt == 2 ? cd(x[static_cast<size_t>(2 * k)], x[static_cast<size_t>(2 * k + 1)])
-                                                   : cd(x[static_cast<size_t>(k)], 0.0);
+        m.values(row0 - 1 + k, col - 1) =
+            npt == 2 ? cd(x[static_cast<size_t>(2 * k)], x[static_cast<size_t>(2 * k + 1)])
+                     : cd(x[static_cast<size_t>(k)], 0.0);
     };
     long last_col = 0;
     while (true) {
       if (at_end())
-        fail(header, "matrix '" + m.name + "' ends after column " + std::to_string(last_col) + " of " + std::to_string(ncol) +
-                         " without its end record (column " + std::to_string(ncol + 1) + "); file truncated?");
+        fail(header, "matrix '" + m.name + "' ends after column " + std::to_string(last_col) +
+                         " of " + std::to_string(ncol) + " without its end record (column " +
+                         std::to_string(ncol + 1) + "); file truncated?");
       const size_t ch = pos++;
       const auto c = integers(ch);
       if (c.size() != 3)
-        fail(ch, "matrix '" + m.name + "': found '" + trim(lines[ch]) + "', expected a column header 'ICOL IROW NW'");
+        fail(ch, "matrix '" + m.name + "': found '" + trim(lines[ch]) +
+                     "', expected a column header 'ICOL IROW NW'");
       const long icol = c[0], irow = c[1], nw = c[2];
       const std::string where = "matrix '" + m.name + "' column " + std::to_string(icol);
       if (icol > ncol) {  // end record: one value follows
@@ -157,13 +174,14 @@ struct Op4Reader {
         break;
       }
       if (icol <= last_col || icol < 1)
-        fail(ch, where + " after column " + std::to_string(last_col) + ", expected increasing columns from 1");
+        fail(ch, where + " after column " + std::to_string(last_col) +
+                     ", expected increasing columns from 1");
       last_col = icol;
       if (irow > 0) {
         const auto x = numbers(width, single, where);
         if (static_cast<long>(x.size()) != nw && static_cast<long>(x.size()) * wpn != nw)
-          fail(ch, where + ": the header announces " + std::to_string(nw) + " words but " + std::to_string(x.size()) +
-                       " numbers follow (file truncated?)");
+          fail(ch, where + ": the header announces " + std::to_string(nw) + " words but " +
+                       std::to_string(x.size()) + " numbers follow (file truncated?)");
         put(irow, icol, x, ch, where);
         continue;
       }
@@ -180,13 +198,15 @@ struct Op4Reader {
           words = s[0] - 1;
           row0 = s[1];
         } else {
-          fail(sh, where + ": found '" + trim(lines[sh]) + "', expected a " + (bigmat ? "BIGMAT string header 'L IROW'" : "string header IS"));
+          fail(sh, where + ": found '" + trim(lines[sh]) + "', expected a " +
+                       (bigmat ? "BIGMAT string header 'L IROW'" : "string header IS"));
         }
         ++pos;
         const auto x = numbers(width, single, where);
         if (static_cast<long>(x.size()) * wpn != words && static_cast<long>(x.size()) != words)
-          fail(sh, where + ": the string at row " + std::to_string(row0) + " announces " + std::to_string(words) +
-                       " words but " + std::to_string(x.size()) + " numbers follow (file truncated?)");
+          fail(sh, where + ": the string at row " + std::to_string(row0) + " announces " +
+                       std::to_string(words) + " words but " + std::to_string(x.size()) +
+                       " numbers follow (file truncated?)");
         put(row0, icol, x, sh, where);
       }
     }
@@ -198,16 +218,19 @@ void check_writable(const Op4Matrix& m, const fs::path& path) {
   const std::string what = path.string() + ": OP4 matrix '" + m.name + "'";
   if (m.name.empty() || m.name.size() > 8 || m.name.find_first_of(" \t") != std::string::npos)
     throw InputError(what + ": the name must have 1 to 8 characters and no blanks");
-  if (m.type < 1 || m.type > 4) throw InputError(what + ": type " + std::to_string(m.type) + ", expected 1 to 4");
+  if (m.type < 1 || m.type > 4)
+    throw InputError(what + ": type " + std::to_string(m.type) + ", expected 1 to 4");
   for (Eigen::Index j = 0; j < m.cols(); ++j)
     for (Eigen::Index i = 0; i < m.rows(); ++i) {
       const cd z = m.values(i, j);
       if (!std::isfinite(z.real()) || !std::isfinite(z.imag()))
-        throw InputError(what + ": entry (" + std::to_string(i + 1) + "," + std::to_string(j + 1) + ") is " +
-                         (std::isnan(z.real()) || std::isnan(z.imag()) ? "NaN" : "Inf") + ", expected a finite number");
+        throw InputError(what + ": entry (" + std::to_string(i + 1) + "," + std::to_string(j + 1) +
+                         ") is " + (std::isnan(z.real()) || std::isnan(z.imag()) ? "NaN" : "Inf") +
+                         ", expected a finite number");
       if (!m.is_complex() && z.imag() != 0.0)
-        throw InputError(what + ": type " + std::to_string(m.type) + " is real but entry (" + std::to_string(i + 1) + "," +
-                         std::to_string(j + 1) + ") has an imaginary part");
+        throw InputError(what + ": type " + std::to_string(m.type) + " is real but entry (" +
+                         std::to_string(i + 1) + "," + std::to_string(j + 1) +
+                         ") has an imaginary part");
       if (!m.is_double() && std::isinf(static_cast<float>(z.real())))
         throw InputError(what + ": entry (" + std::to_string(i + 1) + "," + std::to_string(j + 1) +
                          ") does not fit in single precision");
@@ -215,7 +238,9 @@ void check_writable(const Op4Matrix& m, const fs::path& path) {
 }
 
 /// Nonzero by its bits, so that -0.0 is written and read back.
-bool stored(const cd& z) { return z.real() != 0.0 || z.imag() != 0.0 || std::signbit(z.real()) || std::signbit(z.imag()); }
+bool stored(const cd& z) {
+  return z.real() != 0.0 || z.imag() != 0.0 || std::signbit(z.real()) || std::signbit(z.imag());
+}
 
 struct ValueWriter {
   std::ostream& out;
@@ -224,8 +249,10 @@ struct ValueWriter {
   int on_line = 0;
   void number(double v) {
     char buf[40];
-    if (dbl) std::snprintf(buf, sizeof buf, "%24.16E", v);
-    else std::snprintf(buf, sizeof buf, "%16.9E", static_cast<double>(static_cast<float>(v)));
+    if (dbl)
+      std::snprintf(buf, sizeof buf, "%24.16E", v);
+    else
+      std::snprintf(buf, sizeof buf, "%16.9E", static_cast<double>(static_cast<float>(v)));
     out << buf;
     if (++on_line == per_line) flush();
   }
@@ -254,14 +281,16 @@ void write_matrix(std::ostream& out, const Op4Matrix& m, Op4Storage storage) {
     std::vector<std::pair<Eigen::Index, Eigen::Index>> runs;  // [first, last] rows
     for (Eigen::Index i = 0; i < m.rows(); ++i) {
       if (!stored(m.values(i, j))) continue;
-      if (!runs.empty() && runs.back().second == i - 1) runs.back().second = i;
-      else runs.emplace_back(i, i);
+      if (!runs.empty() && runs.back().second == i - 1)
+        runs.back().second = i;
+      else
+        runs.emplace_back(i, i);
     }
     if (runs.empty()) continue;  // null columns are not written
     if (!sparse) {
       const Eigen::Index first = runs.front().first, last = runs.back().second;
-      std::snprintf(buf, sizeof buf, "%8ld%8ld%8ld\n", static_cast<long>(j + 1), static_cast<long>(first + 1),
-                    static_cast<long>((last - first + 1) * npt));
+      std::snprintf(buf, sizeof buf, "%8ld%8ld%8ld\n", static_cast<long>(j + 1),
+                    static_cast<long>(first + 1), static_cast<long>((last - first + 1) * npt));
       out << buf;
       for (Eigen::Index i = first; i <= last; ++i) w.entry(m.values(i, j), cx);
       w.flush();
@@ -273,8 +302,10 @@ void write_matrix(std::ostream& out, const Op4Matrix& m, Op4Storage storage) {
     out << buf;
     for (const auto& [a, b] : runs) {
       const long words = (b - a + 1) * npt * wpn;
-      if (big) std::snprintf(buf, sizeof buf, "%8ld%8ld\n", words + 1, static_cast<long>(a + 1));
-      else std::snprintf(buf, sizeof buf, "%8ld\n", static_cast<long>(a + 1) + 65536L * (words + 1));
+      if (big)
+        std::snprintf(buf, sizeof buf, "%8ld%8ld\n", words + 1, static_cast<long>(a + 1));
+      else
+        std::snprintf(buf, sizeof buf, "%8ld\n", static_cast<long>(a + 1) + 65536L * (words + 1));
       out << buf;
       for (Eigen::Index i = a; i <= b; ++i) w.entry(m.values(i, j), cx);
       w.flush();
@@ -297,7 +328,8 @@ std::vector<Op4Matrix> read_op4(const fs::path& path) {
     r.lines.push_back(std::move(l));
   }
   if (!r.lines.empty() && r.lines.front().find('\0') != std::string::npos)
-    throw InputError(path.string() + ": binary OP4 files are not supported; write FORM=FORMATTED (text)");
+    throw InputError(path.string() +
+                     ": binary OP4 files are not supported; write FORM=FORMATTED (text)");
   std::vector<Op4Matrix> out;
   while (true) {
     while (!r.at_end() && trim(r.lines[r.pos]).empty()) ++r.pos;
@@ -336,7 +368,8 @@ AnyModel read_op4_model(const fs::path& path) {
     names += (names.empty() ? "" : ", ") + m.name;
   }
   if (!have_a)
-    throw InputError(path.string() + ": no matrix named A (found " + names + "); a state-space OP4 file holds A, B, C, D and optionally G, H");
+    throw InputError(path.string() + ": no matrix named A (found " + names +
+                     "); a state-space OP4 file holds A, B, C, D and optionally G, H");
   try {
     return StateSpace(A, find("B"), find("G"), find("C"), find("D"), find("H"));
   } catch (const Error& e) {
@@ -346,12 +379,17 @@ AnyModel read_op4_model(const fs::path& path) {
 
 void write_op4_model(const AnyModel& model, const fs::path& path) {
   if (std::holds_alternative<SecondOrderModel>(model))
-    throw InputError(path.string() + ": OP4 model files hold a state-space model; a second-order model must be converted first (or written as .yaml, .json, .mat or .csv)");
+    throw InputError(path.string() +
+                     ": OP4 model files hold a state-space model; a second-order model must be "
+                     "converted first (or written as .yaml, .json, .mat or .csv)");
   if (std::holds_alternative<PeriodicStateSpace>(model))
-    throw InputError(path.string() + ": OP4 model files hold one state-space model, not a periodic model (write .yaml, .json, .mat or .csv)");
+    throw InputError(path.string() +
+                     ": OP4 model files hold one state-space model, not a periodic model (write "
+                     ".yaml, .json, .mat or .csv)");
   const auto& s = std::get<StateSpace>(model);
-  write_op4({Op4Matrix::from_real("A", s.A()), Op4Matrix::from_real("B", s.B()), Op4Matrix::from_real("G", s.G()),
-             Op4Matrix::from_real("C", s.C()), Op4Matrix::from_real("D", s.D()), Op4Matrix::from_real("H", s.H())},
+  write_op4({Op4Matrix::from_real("A", s.A()), Op4Matrix::from_real("B", s.B()),
+             Op4Matrix::from_real("G", s.G()), Op4Matrix::from_real("C", s.C()),
+             Op4Matrix::from_real("D", s.D()), Op4Matrix::from_real("H", s.H())},
             path);
 }
 

@@ -28,9 +28,9 @@ namespace ase {
 
 /// One OP4 matrix.
 struct Op4Matrix {
-  std::string name;  ///< 1 to 8 characters, no blanks
-  int form = 2;      ///< Nastran form: 1 square, 2 rectangular, 3 diagonal, 6 symmetric, ...
-  int type = 2;      ///< 1 real single, 2 real double, 3 complex single, 4 complex double
+  std::string name;      ///< 1 to 8 characters, no blanks
+  int form = 2;          ///< Nastran form: 1 square, 2 rectangular, 3 diagonal, 6 symmetric, ...
+  int type = 2;          ///< 1 real single, 2 real double, 3 complex single, 4 complex double
   ComplexMatrix values;  ///< imaginary parts are zero for real types
 
   Eigen::Index rows() const { return values.rows(); }

@@ -87,7 +87,8 @@ std::pair<std::string, std::string> split_unit(const std::string& description) {
   std::string unit = trim(std::string_view(description).substr(comma + 1));
   // A comma inside "(1,1)" is not a unit separator.
   if (unit.find(')') != std::string::npos && unit.front() != '(') return {description, ""};
-  if (unit.size() >= 2 && unit.front() == '(' && unit.back() == ')') unit = unit.substr(1, unit.size() - 2);
+  if (unit.size() >= 2 && unit.front() == '(' && unit.back() == ')')
+    unit = unit.substr(1, unit.size() - 2);
   if (unit == "-") unit.clear();
   return {trim(std::string_view(description).substr(0, comma)), unit};
 }
@@ -108,7 +109,8 @@ Signal signal_from_row(const LinReader& r, size_t i, bool rotating, int order,
   }
   const bool is_rate = is_state && rest.starts_with(rate_prefix);
   if (is_rate) rest = rest.substr(rate_prefix.size());
-  static const std::regex dof_index(R"(internal DOF index = (?:DOF_)?([A-Za-z0-9_]+(?:\([0-9, ]+\))?))");
+  static const std::regex dof_index(
+      R"(internal DOF index = (?:DOF_)?([A-Za-z0-9_]+(?:\([0-9, ]+\))?))");
   std::smatch m;
   std::string base;
   if (std::regex_search(rest, m, dof_index)) {
@@ -143,7 +145,8 @@ SignalList read_table(LinReader& r, int n, bool is_state, const char* what) {
                         " of " + std::to_string(n) + " rows (file truncated?)");
     const std::string& l = r.lines[r.pos];
     std::vector<std::pair<std::string, size_t>> toks;  // token and its end position
-    for (size_t a = l.find_first_not_of(" \t"); a != std::string::npos; a = l.find_first_not_of(" \t", a)) {
+    for (size_t a = l.find_first_not_of(" \t"); a != std::string::npos;
+         a = l.find_first_not_of(" \t", a)) {
       const size_t b = std::min(l.find_first_of(" \t", a), l.size());
       toks.emplace_back(l.substr(a, b - a), b);
       a = b;
@@ -183,7 +186,8 @@ Matrix read_matrix_block(LinReader& r, const std::string& name, long rows, long 
     std::string tok;
     long j = 0;
     while (ss >> tok) {
-      const std::string field = name + "(" + std::to_string(i + 1) + "," + std::to_string(j + 1) + ")";
+      const std::string field =
+          name + "(" + std::to_string(i + 1) + "," + std::to_string(j + 1) + ")";
       if (j >= cols)
         r.fail(r.pos, "row " + std::to_string(i + 1) + " of " + name + " has more than " +
                           std::to_string(cols) + " values");
@@ -211,7 +215,8 @@ StateSpace read_openfast_lin(const fs::path& path) {
   SignalList states, inputs, outputs;
   Matrix A, B, C, D;
   bool have_a = false;
-  static const std::regex matrix_header(R"(^\s*([A-Za-z][A-Za-z0-9]*):\s*([0-9]+)\s*x\s*([0-9]+)\s*$)");
+  static const std::regex matrix_header(
+      R"(^\s*([A-Za-z][A-Za-z0-9]*):\s*([0-9]+)\s*x\s*([0-9]+)\s*$)");
   while (r.pos < r.lines.size()) {
     const std::string l = trim(r.lines[r.pos]);
     const size_t i = r.pos;
@@ -278,14 +283,21 @@ StateSpace read_openfast_lin(const fs::path& path) {
     }
     ++r.pos;
   }
-  if (nx < 0) throw InputError(path.string() + ": no 'Number of continuous states' line; not an OpenFAST .lin file?");
+  if (nx < 0)
+    throw InputError(path.string() +
+                     ": no 'Number of continuous states' line; not an OpenFAST .lin file?");
   if (static_cast<int>(states.size()) != nx)
-    throw InputError(path.string() + ": no 'Order of continuous states' table for " + std::to_string(nx) + " states");
+    throw InputError(path.string() + ": no 'Order of continuous states' table for " +
+                     std::to_string(nx) + " states");
   if (static_cast<int>(inputs.size()) != nu)
-    throw InputError(path.string() + ": no 'Order of inputs' table for " + std::to_string(nu) + " inputs");
+    throw InputError(path.string() + ": no 'Order of inputs' table for " + std::to_string(nu) +
+                     " inputs");
   if (static_cast<int>(outputs.size()) != ny)
-    throw InputError(path.string() + ": no 'Order of outputs' table for " + std::to_string(ny) + " outputs");
-  if (!have_a && nx > 0) throw InputError(path.string() + ": no matrix 'A: " + std::to_string(nx) + " x " + std::to_string(nx) + "'");
+    throw InputError(path.string() + ": no 'Order of outputs' table for " + std::to_string(ny) +
+                     " outputs");
+  if (!have_a && nx > 0)
+    throw InputError(path.string() + ": no matrix 'A: " + std::to_string(nx) + " x " +
+                     std::to_string(nx) + "'");
   auto missing = [&](const Matrix& mat, long er, long ec, const char* name) {
     if (mat.size() == 0 && er * ec > 0)
       throw InputError(path.string() + ": no matrix '" + name + ": " + std::to_string(er) + " x " +
@@ -301,8 +313,8 @@ StateSpace read_openfast_lin(const fs::path& path) {
   if (D.size() == 0) D.resize(ny, nu);
   try {
     return StateSpace::without_disturbances(std::move(A), std::move(B), std::move(C), std::move(D),
-                                            std::move(states), std::move(inputs), std::move(outputs),
-                                            std::move(op));
+                                            std::move(states), std::move(inputs),
+                                            std::move(outputs), std::move(op));
   } catch (const Error& e) {
     throw InputError(path.string() + ": " + e.what());
   }

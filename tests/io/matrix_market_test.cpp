@@ -18,8 +18,9 @@ using ::testing::HasSubstr;
 using ::testing::ThrowsMessage;
 
 SparseMatrix awkward_sparse() {
-  std::vector<Eigen::Triplet<double>> t = {{0, 0, 1.0 / 3.0}, {2, 1, -1e300 / 7.0}, {1, 3, 4.9e-324},
-                                           {3, 3, 0.1},       {2, 0, -2.5},         {0, 2, 6.02214076e23}};
+  std::vector<Eigen::Triplet<double>> t = {{0, 0, 1.0 / 3.0}, {2, 1, -1e300 / 7.0},
+                                           {1, 3, 4.9e-324},  {3, 3, 0.1},
+                                           {2, 0, -2.5},      {0, 2, 6.02214076e23}};
   SparseMatrix m(4, 5);
   m.setFromTriplets(t.begin(), t.end());
   return m;
@@ -66,17 +67,20 @@ TEST(MatrixMarket, BadHeader) {
   const fs::path p = test::temp_dir() / "b.mtx";
   std::ofstream(p) << "%%MatrixMarket matrix coordinate complex general\n1 1 1\n1 1 1 0\n";
   EXPECT_THAT([&] { read_matrix_market(p); },
-              ThrowsMessage<InputError>(HasSubstr(p.string() + ": line 1: field 'complex', expected real or integer")));
+              ThrowsMessage<InputError>(
+                  HasSubstr(p.string() + ": line 1: field 'complex', expected real or integer")));
   std::ofstream(p) << "1 1 1\n";
   EXPECT_THAT([&] { read_matrix_market(p); },
-              ThrowsMessage<InputError>(HasSubstr(": line 1: found '1 1 1', expected '%%MatrixMarket matrix")));
+              ThrowsMessage<InputError>(
+                  HasSubstr(": line 1: found '1 1 1', expected '%%MatrixMarket matrix")));
 }
 
 TEST(MatrixMarket, IndexOutOfRangeTruncationAndNaN) {
   const fs::path p = test::temp_dir() / "c.mtx";
   std::ofstream(p) << "%%MatrixMarket matrix coordinate real general\n2 2 2\n1 1 1.0\n3 1 2.0\n";
-  EXPECT_THAT([&] { read_matrix_market(p); },
-              ThrowsMessage<InputError>(HasSubstr(": line 4: index (3, 1) outside the 2 x 2 matrix")));
+  EXPECT_THAT(
+      [&] { read_matrix_market(p); },
+      ThrowsMessage<InputError>(HasSubstr(": line 4: index (3, 1) outside the 2 x 2 matrix")));
   std::ofstream(p) << "%%MatrixMarket matrix coordinate real general\n2 2 3\n1 1 1.0\n2 1 2.0\n";
   EXPECT_THAT([&] { read_matrix_market(p); },
               ThrowsMessage<InputError>(HasSubstr("file ends after 2 of 3 entries")));

@@ -102,7 +102,8 @@ TEST(OpenFastLin, RotatingModelOperatingPointAndFlags) {
 }
 
 TEST(OpenFastLin, ThreeAzimuthsBecomeAPeriodicModel) {
-  std::vector<fs::path> files = {openfast("nrel5mw_rotating.24.lin"), openfast("nrel5mw_rotating.1.lin"),
+  std::vector<fs::path> files = {openfast("nrel5mw_rotating.24.lin"),
+                                 openfast("nrel5mw_rotating.1.lin"),
                                  openfast("nrel5mw_rotating.12.lin")};
   REQUIRE_DATA(files[0]);
   const AnyModel m = read_models(files);
@@ -172,8 +173,9 @@ TEST(OpenFastLin, OverflowFieldIsAnErrorWithLineAndField) {
     FAIL() << "expected InputError";
   } catch (const InputError& e) {
     EXPECT_EQ(std::string(e.what()),
-              p.string() + ": line 76: A(4,2) is '*********' (OpenFAST printed asterisks: the "
-                           "value overflowed its output field), expected a number");
+              p.string() +
+                  ": line 76: A(4,2) is '*********' (OpenFAST printed asterisks: the "
+                  "value overflowed its output field), expected a number");
   }
 }
 
@@ -181,8 +183,8 @@ TEST(OpenFastLin, OverflowInSimulationInformation) {
   const fs::path src = openfast("nrel5mw_rotating.1.lin");
   REQUIRE_DATA(src);
   const fs::path p = patched(src, "0.9425 rad/s", "****** rad/s");
-  EXPECT_THAT([&] { read_openfast_lin(p); },
-              ::testing::ThrowsMessage<InputError>(HasSubstr(": line 9: 'Rotor Speed' is '******'")));
+  EXPECT_THAT([&] { read_openfast_lin(p); }, ::testing::ThrowsMessage<InputError>(
+                                                 HasSubstr(": line 9: 'Rotor Speed' is '******'")));
 }
 
 TEST(OpenFastLin, TruncatedMatrixIsAnError) {
@@ -194,8 +196,8 @@ TEST(OpenFastLin, TruncatedMatrixIsAnError) {
   std::string l;
   for (int i = 0; i < 90 && std::getline(in, l); ++i) out << l << "\n";
   out.close();
-  EXPECT_THAT([&] { read_openfast_lin(p); },
-              ::testing::ThrowsMessage<InputError>(HasSubstr("line 86: C ends after 4 of 18 rows")));
+  EXPECT_THAT([&] { read_openfast_lin(p); }, ::testing::ThrowsMessage<InputError>(
+                                                 HasSubstr("line 86: C ends after 4 of 18 rows")));
 }
 
 }  // namespace

@@ -83,10 +83,11 @@ INSTANTIATE_TEST_SUITE_P(EveryWritableFormat, RoundTrip, ::testing::ValuesIn(wri
 
 TEST(ModelFile, UnknownExtensionListsTheKnownOnes) {
   EXPECT_THAT([] { read_model("model.xyz"); },
-              ::testing::ThrowsMessage<InputError>(
-                  ::testing::HasSubstr("model.xyz: unknown extension '.xyz' for reading; expected one of .yaml")));
+              ::testing::ThrowsMessage<InputError>(::testing::HasSubstr(
+                  "model.xyz: unknown extension '.xyz' for reading; expected one of .yaml")));
   EXPECT_THAT([] { write_model(test::rich_state_space(), "model.lin"); },
-              ::testing::ThrowsMessage<InputError>(::testing::HasSubstr("unknown extension '.lin' for writing")));
+              ::testing::ThrowsMessage<InputError>(
+                  ::testing::HasSubstr("unknown extension '.lin' for writing")));
 }
 
 TEST(ModelFile, EveryFormatIsListedOnce) {

@@ -28,8 +28,8 @@ inline Matrix awkward_matrix(Eigen::Index rows, Eigen::Index cols, double seed) 
   return m;
 }
 
-inline Signal signal(std::string name, std::string unit, std::string description, int blade, int order,
-                     StateKind kind = StateKind::none) {
+inline Signal signal(std::string name, std::string unit, std::string description, int blade,
+                     int order, StateKind kind = StateKind::none) {
   Signal s;
   s.name = std::move(name);
   s.unit = std::move(unit);
@@ -54,17 +54,21 @@ inline OperatingPoint sample_operating_point() {
 
 /// 4 states (2 DOF pairs: one fixed, one on blade 2), 2 inputs, 1 gust, 3 outputs.
 inline StateSpace rich_state_space(double seed = 0.0) {
-  SignalList x = {signal("tower_fa", "m", "tower fore-aft, 1st mode", 0, 2, StateKind::displacement),
-                  signal("flap_b2", "m", "flap of blade 2", 2, 2, StateKind::displacement),
-                  signal("tower_fa_dot", "m/s", "", 0, 2, StateKind::rate),
-                  signal("flap_b2_dot", "m/s", "rate, blade 2", 2, 2, StateKind::rate)};
-  SignalList u = {signal("pitch_b1", "rad", "pitch of blade 1", 1, 0), signal("torque", "N*m", "", 0, 0)};
+  SignalList x = {
+      signal("tower_fa", "m", "tower fore-aft, 1st mode", 0, 2, StateKind::displacement),
+      signal("flap_b2", "m", "flap of blade 2", 2, 2, StateKind::displacement),
+      signal("tower_fa_dot", "m/s", "", 0, 2, StateKind::rate),
+      signal("flap_b2_dot", "m/s", "rate, blade 2", 2, 2, StateKind::rate)};
+  SignalList u = {signal("pitch_b1", "rad", "pitch of blade 1", 1, 0),
+                  signal("torque", "N*m", "", 0, 0)};
   SignalList w = {signal("gust_w", "m/s", "vertical gust", 0, 0)};
-  SignalList y = {signal("root_moment_b3", "N*m", "blade 3 root moment", 3, 0), signal("tip", "m", "", 0, 0),
+  SignalList y = {signal("root_moment_b3", "N*m", "blade 3 root moment", 3, 0),
+                  signal("tip", "m", "", 0, 0),
                   signal("accel", "m/s^2", "nacelle acceleration (°)", 0, 0)};
-  return StateSpace(awkward_matrix(4, 4, seed), awkward_matrix(4, 2, seed + 1), awkward_matrix(4, 1, seed + 2),
-                    awkward_matrix(3, 4, seed + 3), awkward_matrix(3, 2, seed + 4), awkward_matrix(3, 1, seed + 5),
-                    x, u, w, y, sample_operating_point());
+  return StateSpace(awkward_matrix(4, 4, seed), awkward_matrix(4, 2, seed + 1),
+                    awkward_matrix(4, 1, seed + 2), awkward_matrix(3, 4, seed + 3),
+                    awkward_matrix(3, 2, seed + 4), awkward_matrix(3, 1, seed + 5), x, u, w, y,
+                    sample_operating_point());
 }
 
 inline SecondOrderModel rich_second_order() {
@@ -110,16 +114,18 @@ namespace ase::test {
 
 inline bool same_bits(const Matrix& a, const Matrix& b) {
   return a.rows() == b.rows() && a.cols() == b.cols() &&
-         (a.size() == 0 || std::memcmp(a.data(), b.data(), sizeof(double) * static_cast<size_t>(a.size())) == 0);
+         (a.size() == 0 ||
+          std::memcmp(a.data(), b.data(), sizeof(double) * static_cast<size_t>(a.size())) == 0);
 }
 
 /// Bit-identical second-order models (the analogue of ase::identical).
 inline bool identical(const SecondOrderModel& a, const SecondOrderModel& b) {
-  return same_bits(a.M, b.M) && same_bits(a.Cd, b.Cd) && same_bits(a.K, b.K) && same_bits(a.F, b.F) &&
-         same_bits(a.Fw, b.Fw) && same_bits(a.Cq, b.Cq) && same_bits(a.Cv, b.Cv) && same_bits(a.Ca, b.Ca) &&
-         same_bits(a.Du, b.Du) && same_bits(a.Dw, b.Dw) && a.dofs == b.dofs && a.inputs == b.inputs &&
-         a.disturbances == b.disturbances && a.outputs == b.outputs && a.first_order == b.first_order &&
-         a.op == b.op;
+  return same_bits(a.M, b.M) && same_bits(a.Cd, b.Cd) && same_bits(a.K, b.K) &&
+         same_bits(a.F, b.F) && same_bits(a.Fw, b.Fw) && same_bits(a.Cq, b.Cq) &&
+         same_bits(a.Cv, b.Cv) && same_bits(a.Ca, b.Ca) && same_bits(a.Du, b.Du) &&
+         same_bits(a.Dw, b.Dw) && a.dofs == b.dofs && a.inputs == b.inputs &&
+         a.disturbances == b.disturbances && a.outputs == b.outputs &&
+         a.first_order == b.first_order && a.op == b.op;
 }
 
 }  // namespace ase::test

@@ -1,0 +1,76 @@
+#include "io/mat_support.hpp"
+
+#include <mutex>
+
+namespace ase::mat_detail {
+
+// matio reports problems through a log function that prints by default; the library never
+// prints, so the last message is kept for the exception text instead.
+namespace {
+void keep_matio_message(int, char* message) { matio_message() = message ? message : ""; }
+}  // namespace
+
+std::string& matio_message() {
+  thread_local std::string message;
+  return message;
+}
+void silence_matio() {
+  static std::once_flag once;
+  std::call_once(once, [] { Mat_LogInitFunc("asekit", keep_matio_message); });
+}
+
+// ------------------------------------------------------------------------------------------
+// Text: .mat char arrays are UTF-16 code units; asekit strings are UTF-8.
+// ------------------------------------------------------------------------------------------
+std::u16string utf8_to_utf16(const std::string& s) {
+  std::u16string out;
+  for (size_t i = 0; i < s.size();) {
+    const auto c = static_cast<unsigned char>(s[i]);
+    char32_t cp = c;
+    size_t len = 1;
+    if (c >= 0xF0) {
+      len = 4;
+      cp = c & 0x07;
+    } else if (c >= 0xE0) {
+      len = 3;
+      cp = c & 0x0F;
+    } else if (c >= 0xC0) {
+      len = 2;
+      cp = c & 0x1F;
+    }
+    if (i + len > s.size()) {  // malformed tail: keep the byte
+      len = 1;
+      cp = c;
+    }
+    for (size_t k = 1; k < len; ++k) cp = (cp << 6) | (static_cast<unsigned char>(s[i + k]) & 0x3F);
+    if (cp >= 0x10000) {
+      cp -= 0x10000;
+      out += static_cast<char16_t>(0xD800 + (cp >> 10));
+      out += static_cast<char16_t>(0xDC00 + (cp & 0x3FF));
+    } else {
+      out += static_cast<char16_t>(cp);
+    }
+    i += len;
+  }
+  return out;
+}
+
+void append_utf8(std::string& out, char32_t cp) {
+  if (cp < 0x80) {
+    out += static_cast<char>(cp);
+  } else if (cp < 0x800) {
+    out += static_cast<char>(0xC0 | (cp >> 6));
+    out += static_cast<char>(0x80 | (cp & 0x3F));
+  } else if (cp < 0x10000) {
+    out += static_cast<char>(0xE0 | (cp >> 12));
+    out += static_cast<char>(0x80 | ((cp >> 6) & 0x3F));
+    out += static_cast<char>(0x80 | (cp & 0x3F));
+  } else {
+    out += static_cast<char>(0xF0 | (cp >> 18));
+    out += static_cast<char>(0x80 | ((cp >> 12) & 0x3F));
+    out += static_cast<char>(0x80 | ((cp >> 6) & 0x3F));
+    out += static_cast<char>(0x80 | (cp & 0x3F));
+  }
+}
+
+}  // namespace ase::mat_detail

@@ -1,0 +1,28 @@
+#pragma once
+/// @file
+/// Internal helpers shared by the .mat reader and writer (mat_file.cpp, mat_read.cpp): matio
+/// ownership, silenced logging, and the UTF-8 <-> UTF-16 text of .mat char arrays.
+
+#include <matio.h>
+
+#include <memory>
+#include <string>
+
+namespace ase::mat_detail {
+
+/// The last message matio logged on this thread (matio prints by default; the library never
+/// prints, so messages go into exception texts instead).
+std::string& matio_message();
+/// Installs the silent logger once per process.
+void silence_matio();
+
+struct VarDeleter {
+  void operator()(matvar_t* v) const { Mat_VarFree(v); }
+};
+using Var = std::unique_ptr<matvar_t, VarDeleter>;
+
+/// .mat char arrays hold UTF-16 code units; asekit strings are UTF-8.
+std::u16string utf8_to_utf16(const std::string& s);
+void append_utf8(std::string& out, char32_t cp);
+
+}  // namespace ase::mat_detail
