@@ -11,7 +11,8 @@ foreach(_tool_line IN ITEMS
     "ase-gust|asekit_io;asekit_analysis"
     "ase-modes|asekit_io;asekit_analysis"
     "ase-rlocus|asekit_io;asekit_analysis"
-    "ase-response|asekit_io;asekit_analysis")
+    "ase-response|asekit_io;asekit_analysis"
+    "ase-reduce|asekit_io;asekit_reduce")
   string(REPLACE "|" ";" _parts "${_tool_line}")
   list(POP_FRONT _parts _name)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${_name}.cpp)

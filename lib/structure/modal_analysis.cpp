@@ -87,6 +87,7 @@ std::vector<Mode> quadratic_modes(const Matrix& M, const Matrix& G, const Matrix
     m.eigenvalue = lam;
     m.frequency = std::abs(lam);
     m.damping = m.frequency > 0 ? -lam.real() / m.frequency : 0.0;
+    if (std::abs(m.damping) < 1e-10) m.damping = 0;  // round-off of a conservative system
     m.shape = x;
     modes.push_back(std::move(m));
   }
@@ -106,6 +107,36 @@ std::vector<Mode> quadratic_modes(const Matrix& M, const Matrix& G, const Matrix
   std::sort(out.begin(), out.end(),
             [](const Mode& a, const Mode& b) { return a.frequency < b.frequency; });
   return out;
+}
+
+// Degenerate clusters (isotropic beams: equal flap and lag frequencies) have arbitrary bases;
+// rotate each cluster so that its vectors diagonalize (flap energy - lag energy), which makes
+// them pure flap and pure lag when the fields decouple.
+void align_clusters(SymmetricModes& s, const SparseMatrix& M, const std::vector<DofKind>& kinds) {
+  if (kinds.empty()) return;
+  const int m = static_cast<int>(s.lambda.size());
+  Vector sign = Vector::Zero(M.rows());
+  for (int i = 0; i < M.rows(); ++i) {
+    const int f = field_of(kinds[static_cast<std::size_t>(i)]);
+    sign(i) = f == 2 ? 1.0 : f == 1 ? -1.0 : 0.0;
+  }
+  for (int a = 0; a < m;) {
+    int b = a + 1;
+    while (b < m && std::abs(s.lambda(b) - s.lambda(a)) <= 1e-8 * std::max(std::abs(s.lambda(a)), 1e-12)) ++b;
+    if (b - a > 1) {
+      const Matrix V = s.vectors.middleCols(a, b - a);
+      // Field-diagonal energy difference, block by block.
+      Matrix E = Matrix::Zero(b - a, b - a);
+      for (int c = 0; c < M.outerSize(); ++c)
+        for (SparseMatrix::InnerIterator it(M, c); it; ++it) {
+          if (field_of(kinds[static_cast<std::size_t>(it.row())]) != field_of(kinds[static_cast<std::size_t>(c)])) continue;
+          E += sign(c) * it.value() * V.row(it.row()).transpose() * V.row(c);
+        }
+      Eigen::SelfAdjointEigenSolver<Matrix> es(0.5 * (E + E.transpose()));
+      s.vectors.middleCols(a, b - a) = V * es.eigenvectors();
+    }
+    a = b;
+  }
 }
 
 std::vector<Mode> from_symmetric(const SymmetricModes& s) {
@@ -156,7 +187,9 @@ ModalResult compute_modes(const SparseMatrix& M, const SparseMatrix& G, const Sp
       r.method += "+quadratic";
       r.modes = quadratic_modes(Matrix(M), Matrix(G), Matrix(K));
     } else {
-      r.modes = from_symmetric(lowest_modes_dense(Matrix(M), Matrix(K), count));
+      SymmetricModes sm = lowest_modes_dense(Matrix(M), Matrix(K), count);
+      align_clusters(sm, M, kinds);
+      r.modes = from_symmetric(sm);
     }
   } else {
     r.method = "sparse-lanczos-cholmod";
@@ -165,7 +198,8 @@ ModalResult compute_modes(const SparseMatrix& M, const SparseMatrix& G, const Sp
     const double scale = K.diagonal().cwiseAbs().maxCoeff() /
                          std::max(M.diagonal().cwiseAbs().maxCoeff(), 1e-300);
     const double shift = -1e-9 * scale;
-    const SymmetricModes s = lowest_modes_sparse(M, K, nb, shift);
+    SymmetricModes s = lowest_modes_sparse(M, K, nb, shift);
+    if (!has_g) align_clusters(s, M, kinds);
     if (has_g) {
       r.method += "+projected-quadratic";
       const Matrix& P = s.vectors;
@@ -179,7 +213,14 @@ ModalResult compute_modes(const SparseMatrix& M, const SparseMatrix& G, const Sp
     }
   }
   if (static_cast<int>(r.modes.size()) > count) r.modes.resize(static_cast<std::size_t>(count));
-  const double fmax = r.modes.empty() ? 0.0 : r.modes.back().frequency;
+  // Rigid-body threshold: |lambda| below 1e-10 of the largest diagonal ratio K_ii / M_ii (the
+  // round-off level of the eigensolvers), whatever its sign.
+  double kd = 0, md = 0;
+  for (int i = 0; i < n; ++i) {
+    kd = std::max(kd, std::abs(K.coeff(i, i)));
+    md = std::max(md, std::abs(M.coeff(i, i)));
+  }
+  const double rigid_freq = std::sqrt(1e-10 * kd / std::max(md, 1e-300));
   int rigid = 0;
   for (auto& m : r.modes) {
     // Normalize: unit M-norm, largest entry real positive (stable signs for tracking).
@@ -189,9 +230,9 @@ ModalResult compute_modes(const SparseMatrix& M, const SparseMatrix& G, const Sp
     m.shape.cwiseAbs().maxCoeff(&imax);
     m.shape *= std::abs(m.shape(imax)) / m.shape(imax);
     classify(m, M, kinds, o.type_threshold);
-    // Near-zero frequencies relative to the highest retained: rigid-body modes.
-    if (m.frequency <= 1e-6 * std::max(fmax, 1.0) && m.damping >= 0) {
+    if (m.frequency <= rigid_freq) {
       m.type = "rigid";
+      m.damping = 0;
       ++rigid;
     }
   }
