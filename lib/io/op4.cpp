@@ -128,7 +128,9 @@ struct Op4Reader {
     if (!std::regex_search(fmt, fm, format))
       fail(header, "matrix '" + m.name + "': format '" + fmt +
                        "', expected a Fortran format like 1P,5E16.9");
-    const int width = std::stoi(fm[2].str());
+    const int width = fm[2].length() <= 3 ? std::stoi(fm[2].str()) : 0;
+    if (width < 2)
+      fail(header, "matrix '" + m.name + "': field width in format '" + fmt + "' must be 2 to 999");
     const long ncol = v[0], nrow = std::labs(v[1]);
     const bool bigmat = v[1] < 0;
     m.form = static_cast<int>(v[2]);
@@ -137,7 +139,10 @@ struct Op4Reader {
       fail(header, "matrix '" + m.name + "': type " + std::to_string(m.type) +
                        ", expected 1 (real single), 2 (real double), 3 (complex single) or 4 "
                        "(complex double)");
-    if (ncol < 0) fail(header, "matrix '" + m.name + "': " + std::to_string(ncol) + " columns");
+    if (ncol < 0 || nrow > 100000000 || ncol > 100000000 || (nrow > 0 && ncol > 200000000 / nrow))
+      fail(header, "matrix '" + m.name + "': " + std::to_string(nrow) + " x " +
+                       std::to_string(ncol) +
+                       " cannot be held as a dense matrix (at most 2e8 entries, no negative size)");
     const bool single = !m.is_double();
     const int npt = m.is_complex() ? 2 : 1;  // numbers per entry
     const int wpn = single ? 1 : 2;          // words per number

@@ -121,7 +121,7 @@ Signal signal_from_row(const LinReader& r, size_t i, bool rotating, int order,
   s.name = is_rate ? base + "_dot" : base;
   if (is_state && order == 2) s.kind = is_rate ? StateKind::rate : StateKind::displacement;
   if (rotating) {
-    static const std::regex blade(R"([Bb]lade\s*([0-9]+))");
+    static const std::regex blade(R"([Bb]lade\s*([0-9]{1,4}))");
     if (std::regex_search(text, m, blade)) {
       s.blade = std::stoi(m[1].str());
     } else if (!base.empty() && std::isdigit(static_cast<unsigned char>(base.back()))) {
@@ -256,28 +256,32 @@ StateSpace read_openfast_lin(const fs::path& path) {
       continue;
     } else if (std::regex_match(l, m, matrix_header)) {
       const std::string name = m[1].str();
+      if (m[2].length() > 8 || m[3].length() > 8)
+        r.fail(i, name + ": size '" + l + "' is too large");
       const long rows = std::stol(m[2].str()), cols = std::stol(m[3].str());
-      Matrix block = read_matrix_block(r, name, rows, cols);
       auto expect = [&](long er, long ec) {
         if (rows != er || cols != ec)
           r.fail(i, name + " is " + std::to_string(rows) + " x " + std::to_string(cols) +
                         ", expected " + std::to_string(er) + " x " + std::to_string(ec) +
                         " from the numbers of states, inputs and outputs");
       };
-      // dUdu, dUdy and the Jacobian blocks (dXdx, ...) are not part of the state-space model.
+      // dUdu, dUdy and the Jacobian blocks (dXdx, ...) are not part of the state-space model:
+      // their rows are skipped unread.
       if (name == "A") {
         expect(nx, nx);
-        A = std::move(block);
+        A = read_matrix_block(r, name, rows, cols);
         have_a = true;
       } else if (name == "B") {
         expect(nx, nu);
-        B = std::move(block);
+        B = read_matrix_block(r, name, rows, cols);
       } else if (name == "C") {
         expect(ny, nx);
-        C = std::move(block);
+        C = read_matrix_block(r, name, rows, cols);
       } else if (name == "D") {
         expect(ny, nu);
-        D = std::move(block);
+        D = read_matrix_block(r, name, rows, cols);
+      } else {
+        r.pos = std::min(r.lines.size(), r.pos + 1 + static_cast<size_t>(rows));
       }
       continue;
     }
