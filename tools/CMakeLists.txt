@@ -9,6 +9,7 @@ foreach(_tool_line IN ITEMS
     "ase-export|asekit_io"
     "ase-fit|asekit_io;asekit_aero"
     "ase-gust|asekit_io;asekit_analysis"
+    "ase-beam|asekit_io;asekit_structure"
     "ase-modes|asekit_io;asekit_analysis"
     "ase-rlocus|asekit_io;asekit_analysis"
     "ase-response|asekit_io;asekit_analysis"
