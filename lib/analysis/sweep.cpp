@@ -194,35 +194,59 @@ class Engine {
       const auto zl = last_.d.values(b), zr = right.d.values(b);
       const bool l_neg = zl.real() < -axis_tol(zl), l_pos = zl.real() > axis_tol(zl);
       const bool r_neg = zr.real() < -axis_tol(zr), r_pos = zr.real() > axis_tol(zr);
-      if ((l_neg && r_pos) || (l_pos && r_neg)) bisect(static_cast<int>(b), right);
+      // A complex pair crosses together: locate it once, on its member with Im > 0.
+      const bool lower_member = zl.imag() < -axis_tol(zl) && zr.imag() < -axis_tol(zr);
+      if (((l_neg && r_pos) || (l_pos && r_neg)) && !lower_member) bisect(static_cast<int>(b), right);
     }
     keep(std::move(right));
   }
 
+  /// Locates Re lambda_b = 0 between last_ and `right`: a bracketing secant (Illinois) iteration,
+  /// falling back to halving when the secant step leaves the inner part of the bracket, with the
+  /// branch tracked from the start side at every trial point.
   void bisect(int b, const Point& right) {
     EigenDecomposition lo = last_.d;
     double lo_p = last_.p, hi_p = right.p;
     std::complex<double> lo_z = lo.values(b), hi_z = right.d.values(b);
+    double f_lo = lo_z.real(), f_hi = hi_z.real();  // Illinois-scaled function values
     const bool start_negative = lo_z.real() < 0.0;
+    int side = 0;  // which end moved last: -1 lo, +1 hi
+    double previous = 0.0;  // last trial point
     for (int it = 0; it < o_.max_bisections; ++it) {
       const double scale = std::max({std::abs(lo_p), std::abs(hi_p), 1.0});
       if (std::abs(hi_p - lo_p) <= o_.crossing_tolerance * scale) break;
-      const double pm = midpoint(lo_p, hi_p);
+      double pm = lo_p + (hi_p - lo_p) * f_lo / (f_lo - f_hi);
+      const double t = (pm - lo_p) / (hi_p - lo_p);
+      if (!(t > 0.0 && t < 1.0)) pm = midpoint(lo_p, hi_p);
       if (pm == lo_p || pm == hi_p) break;
+      // Converged: successive estimates agree to the tolerance.
+      if (it > 0 && std::abs(pm - previous) <= o_.crossing_tolerance * scale) break;
+      previous = pm;
       Point mid = evaluate(pm, false);
       const std::vector<int> order = match_branches(lo, mid.d, o_.tracking);
       EigenDecomposition tracked = reorder(mid.d, order);
       const std::complex<double> z = tracked.values(b);
+      if (std::abs(z.real()) <= 1e-15 * std::max(1.0, std::abs(z))) {
+        lo_p = hi_p = pm;
+        lo_z = hi_z = z;
+        break;
+      }
       if ((z.real() < 0.0) == start_negative) {
         lo = std::move(tracked);
         lo_p = pm;
         lo_z = z;
+        f_lo = z.real();
+        if (side == -1) f_hi *= 0.5;
+        side = -1;
       } else {
         hi_p = pm;
         hi_z = z;
+        f_hi = z.real();
+        if (side == +1) f_lo *= 0.5;
+        side = +1;
       }
     }
-    const double t = lo_z.real() / (lo_z.real() - hi_z.real());
+    const double t = lo_p == hi_p ? 0.0 : lo_z.real() / (lo_z.real() - hi_z.real());
     const double im = lo_z.imag() + t * (hi_z.imag() - lo_z.imag());
     // A complex pair crosses together: report it once, by its member with Im >= 0.
     if (im < 0.0 && std::abs(im) > axis_tol(lo_z)) return;

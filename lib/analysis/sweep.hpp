@@ -3,7 +3,8 @@
 /// The one sweep-and-track engine of asekit (ase-rlocus, the state-space sweep of ase-flutter,
 /// any parameter study of eigenvalues): evaluates a parameter-dependent state matrix A(p) on a
 /// grid in parallel, tracks eigenvalue branches between steps (branch_tracking.hpp), refines the
-/// step where branches come close, and locates crossings of the imaginary axis by bisection.
+/// step where branches come close, and locates crossings of the imaginary axis by a bracketing
+/// search (secant steps with the Illinois correction, safeguarded by bisection).
 ///
 /// Usage:
 /// @code
@@ -43,8 +44,10 @@ struct SweepOptions {
   /// moves by more than `ambiguity_fraction` times its distance to the nearest other eigenvalue.
   double ambiguity_fraction = 0.5;
   int max_refinement_depth = 6;
-  /// Bisection on a crossing stops when the bracket is below crossing_tolerance * max(|p|, 1)
-  /// or after max_bisections halvings.
+  /// The bracketing search on a crossing (Illinois secant steps; a bisection when a step would
+  /// leave the bracket) stops when the bracket or the change of the estimate is below
+  /// crossing_tolerance * max(|p|, 1), when |Re lambda| < 1e-15 max(1, |lambda|), or after
+  /// max_bisections trial points.
   double crossing_tolerance = 1e-10;
   int max_bisections = 60;
   /// |Re lambda| <= axis_tolerance * max(1, |lambda|) counts as on the axis: a branch that only
@@ -59,13 +62,13 @@ struct SweepOptions {
 /// A branch passing through the imaginary axis.
 struct Crossing {
   int branch = 0;           ///< column of SweepResult::eigenvalues
-  double parameter = 0.0;   ///< where Re lambda = 0 (bisection, then linear interpolation)
+  double parameter = 0.0;   ///< where Re lambda = 0 (bracketing search, then linear interpolation)
   double omega = 0.0;       ///< |Im lambda| at the crossing, rad/s
   double frequency_hz() const;
   /// +1: Re lambda goes from < 0 to > 0 in the sweep direction (becomes unstable), -1: back.
   int direction = 0;
-  double bracket_low = 0.0;   ///< last parameter value bisected on the start side
-  double bracket_high = 0.0;  ///< first parameter value bisected on the end side
+  double bracket_low = 0.0;   ///< final bracket end on the start side (Re of the start sign)
+  double bracket_high = 0.0;  ///< final bracket end on the other side
 };
 
 /// Tracked eigenvalues. Branch b is eigenvalue b of the first point (ordered by |Im|, Im > 0
