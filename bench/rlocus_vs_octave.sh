@@ -36,7 +36,8 @@ PY
 
 STEP=$(/usr/bin/python3 -c "print(-2.0/($G-1))")
 t0=$(date +%s.%N)
-"$BIN/ase-rlocus" "$WORK/plant.json" --sweep "gain=0:$STEP:-2" --dominant 0 -q -o "$WORK/locus.csv"
+# ase-rlocus parallelizes over gains: one BLAS thread per worker avoids oversubscription.
+OPENBLAS_NUM_THREADS=${OPENBLAS_NUM_THREADS:-1} "$BIN/ase-rlocus" "$WORK/plant.json" --sweep "gain=0:$STEP:-2" --dominant 0 -q -o "$WORK/locus.csv"
 t1=$(date +%s.%N)
 ASE=$(/usr/bin/python3 -c "print($t1-$t0)")
 
