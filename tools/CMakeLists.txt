@@ -10,7 +10,7 @@ foreach(_tool_line IN ITEMS
     "ase-fit|asekit_io;asekit_aero"
     "ase-gust|asekit_io;asekit_analysis"
     "ase-beam|asekit_io;asekit_structure"
-    "ase-modes|asekit_io;asekit_analysis"
+    "ase-modes|asekit_io;asekit_analysis;asekit_structure"
     "ase-rlocus|asekit_io;asekit_analysis"
     "ase-response|asekit_io;asekit_analysis"
     "ase-reduce|asekit_io;asekit_reduce")

@@ -10,6 +10,8 @@
 #include "io/atomic_file.hpp"
 #include "io/model_file.hpp"
 #include "io/number_format.hpp"
+#include "structure/beam_file.hpp"
+#include "structure/structural_report.hpp"
 #include "support/tool_main.hpp"
 
 namespace {
@@ -96,7 +98,33 @@ int main(int argc, char** argv) {
   app.add_option("-o,--output", output, "write to this file instead of stdout");
   app.add_option("--dominant", max_dominant, "dominant states listed per mode (default 3)")
       ->check(CLI::Range(1, 1000));
+  // Structure (beam) model files: the structural path of lib/structure (docs/structure.md).
+  ase::structure::StructuralRun beam_run;
+  std::string export_path;
+  double rotor_speed = 0;
+  auto* speed_opt = app.add_option("--rotor-speed", rotor_speed,
+                                   "structure models: rotor speed (rad/s) instead of the file's");
+  app.add_option("--sweep", beam_run.sweep,
+                 "structure models: fan plot over rotor_speed=START:STEP:STOP (rad/s)");
+  app.add_option("--export", export_path,
+                 "structure models: write the modal model (modes.mat, .yaml, .json, ...)");
   return ase::tool::run(app, argc, argv, [&] {
+    if (inputs.size() == 1 && ase::structure::is_structure_file(inputs.front())) {
+      beam_run.model = inputs.front();
+      beam_run.export_path = export_path;
+      if (*speed_opt) beam_run.rotor_speed = rotor_speed;
+      const std::string ext = output.empty() ? "" : lower_extension(output);
+      beam_run.format = !format.empty() ? format : ext == ".csv" ? "csv" : ext == ".json" ? "json" : "table";
+      std::ostringstream report;
+      for (const auto& w : ase::structure::run_structural_modes(beam_run, report))
+        std::cerr << "ase-modes: warning: " << w << '\n';
+      if (output.empty()) std::cout << report.str();
+      else write_text_atomically(output, [&](std::ostream& o) { o << report.str(); });
+      return;
+    }
+    if (!beam_run.sweep.empty() || !export_path.empty() || *speed_opt)
+      throw InputError("--sweep, --export and --rotor-speed apply to structure models only; " +
+                       inputs.front() + " is not one (no top-level 'structure:' key)");
     std::vector<std::filesystem::path> paths(inputs.begin(), inputs.end());
     const std::string source = inputs.size() == 1 ? inputs.front() : inputs.front() + " (+" +
                                std::to_string(inputs.size() - 1) + " files)";
