@@ -1,0 +1,90 @@
+// ase-reduce run as a user runs it: JSON keys, the reduced file keeps the signals, the frequency
+// CSV, and clear errors with exit status 2.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "../reduce/reduce_test_models.hpp"
+#include "io/model_file.hpp"
+#include "support/test_support.hpp"
+
+namespace ase {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::HasSubstr;
+
+std::string quoted(const fs::path& p) { return "'" + p.string() + "'"; }
+
+fs::path plant_file(const fs::path& dir) {
+  const StateSpace s = test::random_stable(12, 2, 2, 21);
+  SignalList in = default_signals("aileron", 2), out = default_signals("accel", 2);
+  const StateSpace named(s.A(), s.B(), Matrix::Ones(12, 1), s.C(), s.D(), Matrix::Zero(2, 1), {},
+                         in, default_signals("gust", 1), out);
+  const fs::path p = dir / "plant.yaml";
+  write_model(AnyModel(named), p);
+  return p;
+}
+
+TEST(AseReduce, BalancedJsonHasHsvOrderBoundAndError) {
+  const fs::path dir = test::temp_dir(), plant = plant_file(dir), out = dir / "r.yaml",
+                 csv = dir / "fr.csv";
+  const auto r = test::run_tool("ase-reduce", quoted(plant) + " --method balanced --order 5 -o " +
+                                                  quoted(out) + " --format json --freq-csv " +
+                                                  quoted(csv) + " --freq-points 50");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j.at("order"), 5);
+  EXPECT_EQ(j.at("hsv").size(), 12u);
+  const double bound = j.at("bound"), err = j.at("error_hinf");
+  EXPECT_LE(err, bound * (1 + 1e-9));
+  EXPECT_GE(err, j.at("hsv")[5].get<double>() * (1 - 1e-9));
+  const StateSpace red = read_state_space(out);
+  EXPECT_EQ(red.num_states(), 5);
+  EXPECT_EQ(red.inputs()[1].name, "aileron2");
+  EXPECT_EQ(red.disturbances()[0].name, "gust1");
+  EXPECT_EQ(red.states()[0].name, "hsv1");
+  const std::string text = test::read_text(csv);
+  EXPECT_THAT(text, HasSubstr("freq_hz,sigma_max_full,sigma_max_reduced,sigma_max_error\n"));
+  EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 51);
+}
+
+TEST(AseReduce, SpaTableAndModalJson) {
+  const fs::path dir = test::temp_dir(), plant = plant_file(dir), out = dir / "r.yaml";
+  auto r = test::run_tool("ase-reduce", quoted(plant) + " --method spa --tol 1e-3 -o " + quoted(out));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("Hankel singular values"));
+  EXPECT_THAT(r.out, HasSubstr("achieved error ||G - Gr||_inf"));
+  r = test::run_tool("ase-reduce", quoted(plant) + " --method modal --order 2 -o " + quoted(out) +
+                                       " --format json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_TRUE(j.at("bound").is_null());
+  EXPECT_TRUE(j.at("error_hinf").is_number());
+  int kept = 0;
+  for (const auto& m : j.at("modes")) kept += m.at("kept").get<bool>();
+  EXPECT_EQ(kept, 2);
+}
+
+TEST(AseReduce, ClearErrors) {
+  const fs::path dir = test::temp_dir(), plant = plant_file(dir), out = dir / "r.yaml";
+  auto r = test::run_tool("ase-reduce", quoted(plant) + " --order 13 -o " + quoted(out));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("outside 0..12"));
+  r = test::run_tool("ase-reduce", quoted(plant) + " --tol 0 -o " + quoted(out));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("must be positive"));
+  r = test::run_tool("ase-reduce", quoted(plant) + " --tol -1 -o " + quoted(out));
+  EXPECT_EQ(r.exit_code, 2);
+  r = test::run_tool("ase-reduce", quoted(plant) + " -o " + quoted(out));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("either an order or a tolerance"));
+  r = test::run_tool("ase-reduce", quoted(plant) + " --order 3 --outputs 'nosuch' -o " + quoted(out));
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_FALSE(fs::exists(out));
+}
+
+}  // namespace
+}  // namespace ase
