@@ -78,6 +78,22 @@ TEST_P(RoundTrip, PeriodicModelOrAClearError) {
   EXPECT_TRUE(identical(std::get<PeriodicStateSpace>(back), m));
 }
 
+// The real OpenFAST models (long descriptions with commas and parentheses, rotating signals)
+// through every writable format.
+TEST_P(RoundTrip, OpenFastModelIsBitIdentical) {
+  const fs::path lin = test::shared_data_dir() / "openfast" / "nrel5mw_bladeonly.1.lin";
+  if (!fs::exists(lin)) GTEST_SKIP() << "shared data not found: " << lin;
+  const StateSpace s = std::get<StateSpace>(read_model(lin));
+  const fs::path p = file();
+  write_model(s, p);
+  const StateSpace r = std::get<StateSpace>(read_model(p));
+  if (format().carries_signals) {
+    EXPECT_TRUE(identical(r, s)) << p;
+  } else {
+    EXPECT_TRUE(identical(r, StateSpace(s.A(), s.B(), s.G(), s.C(), s.D(), s.H()))) << p;
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(EveryWritableFormat, RoundTrip, ::testing::ValuesIn(writable_extensions()),
                          [](const auto& info) { return info.param.substr(1); });
 
