@@ -29,7 +29,7 @@ struct Nearest {
 }  // namespace
 
 std::vector<int> match_branches(const EigenDecomposition& previous, const EigenDecomposition& next,
-                                const TrackingOptions& options) {
+                                const TrackingOptions& options, int* ambiguous) {
   const int n = static_cast<int>(previous.values.size());
   if (next.values.size() != n) {
     throw DimensionError("match_branches: " + std::to_string(n) + " eigenvalues before, " +
@@ -59,8 +59,9 @@ std::vector<int> match_branches(const EigenDecomposition& previous, const EigenD
     if (result[i] < 0) rows.push_back(i);
     if (!column_taken[i]) cols.push_back(i);
   }
-  if (rows.empty()) return result;
   const int m = static_cast<int>(rows.size());
+  if (ambiguous) *ambiguous = m;
+  if (rows.empty()) return result;
   const bool use_vectors = previous.vectors.cols() == n && next.vectors.cols() == n &&
                            previous.vectors.rows() == next.vectors.rows() && n > 0;
   Matrix distance(m, m);

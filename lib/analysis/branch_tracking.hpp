@@ -26,8 +26,10 @@ struct TrackingOptions {
 /// (solve_assignment) on the combined cost. Eigenvectors are used when both decompositions have
 /// them (unit-norm columns), otherwise distance alone.
 /// @throws DimensionError when the two decompositions have different sizes.
+/// `ambiguous` (optional) receives the number of eigenvalues that needed the assignment, so a
+/// caller that decomposed without eigenvectors knows when to compute them and match again.
 std::vector<int> match_branches(const EigenDecomposition& previous, const EigenDecomposition& next,
-                                const TrackingOptions& options = {});
+                                const TrackingOptions& options = {}, int* ambiguous = nullptr);
 
 /// `d` with its eigenvalues (and eigenvectors) reordered so that entry i continues branch i:
 /// out.values(i) = d.values(order[i]).

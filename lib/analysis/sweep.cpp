@@ -19,7 +19,8 @@ namespace {
 /// One evaluated point: decomposition (in branch order once tracked) and its labels.
 struct Point {
   double p = 0.0;
-  EigenDecomposition d;
+  Matrix A;              ///< kept so eigenvectors can be computed when tracking needs them
+  EigenDecomposition d;  ///< eigenvalues; eigenvectors only once ensure_vectors() ran
   std::vector<std::string> labels;
   bool refined = false;
 };
@@ -48,7 +49,8 @@ class Engine {
     }
     Point pt;
     pt.p = p;
-    pt.d = eigen_decomposition(A, true);
+    // Eigenvalues only (about 1.5x cheaper); eigenvectors are added where tracking is ambiguous.
+    pt.d = eigen_decomposition(A, false);
     if (with_labels && o_.labeler) {
       pt.labels = o_.labeler(A, pt.d.values);
       if (pt.labels.size() != static_cast<std::size_t>(pt.d.values.size())) {
@@ -57,6 +59,7 @@ class Engine {
       }
     }
     ++evaluations_;
+    pt.A = A;
     return pt;
   }
 
@@ -110,23 +113,22 @@ class Engine {
   /// Tracks from the last kept point to `right`, refining the interval where identities are
   /// ambiguous, and records crossings on every final sub-interval.
   void advance(Point right, int depth) {
-    const Point& left = last_;
-    std::vector<int> direct = match_branches(left.d, right.d, o_.tracking);
-    if (depth < o_.max_refinement_depth && ambiguous(left.d, right.d, direct)) {
-      Point mid = evaluate(midpoint(left.p, right.p), true);
+    std::vector<int> direct = track(last_, right);
+    if (depth < o_.max_refinement_depth && ambiguous(last_.d, right.d, direct)) {
+      Point mid = evaluate(midpoint(last_.p, right.p), true);
       mid.refined = true;
-      const std::vector<int> to_mid = match_branches(left.d, mid.d, o_.tracking);
-      EigenDecomposition mid_tracked = reorder(mid.d, to_mid);
-      const std::vector<int> via = match_branches(mid_tracked, right.d, o_.tracking);
+      const std::vector<int> to_mid = track(last_, mid);
+      Point mid_tracked = mid;
+      mid_tracked.d = reorder(mid.d, to_mid);
+      mid_tracked.labels = reorder_labels(mid.labels, to_mid);
+      const std::vector<int> via = track(mid_tracked, right);
       if (!same_assignment(right.d, direct, via)) {
         advance(std::move(mid), depth + 1);
         advance(std::move(right), depth + 1);
         return;
       }
       // Consistent through the midpoint: keep it as a refinement point, stop halving.
-      mid.d = std::move(mid_tracked);
-      mid.labels = reorder_labels(mid.labels, to_mid);
-      settle(std::move(mid));
+      settle(std::move(mid_tracked));
       direct = via;
     }
     right.labels = reorder_labels(right.labels, direct);
@@ -149,6 +151,28 @@ class Engine {
   }
 
  private:
+  static bool has_vectors(const Point& pt) {
+    return pt.d.vectors.cols() == pt.d.values.size() && pt.d.values.size() > 0;
+  }
+
+  /// Adds unit right eigenvectors to a point decomposed without them, keeping its eigenvalue
+  /// order (the values of the second dgeev call differ from the first only by round-off).
+  void ensure_vectors(Point& pt) const {
+    if (has_vectors(pt) || pt.d.values.size() == 0) return;
+    EigenDecomposition full = eigen_decomposition(pt.A, true);
+    pt.d = reorder(full, match_branches(pt.d, full, o_.tracking));
+  }
+
+  /// match_branches by distance; where eigenvalues are ambiguous, again with eigenvectors.
+  std::vector<int> track(Point& left, Point& right) const {
+    int ambiguous_count = 0;
+    std::vector<int> order = match_branches(left.d, right.d, o_.tracking, &ambiguous_count);
+    if (ambiguous_count == 0 || (has_vectors(left) && has_vectors(right))) return order;
+    ensure_vectors(left);
+    ensure_vectors(right);
+    return match_branches(left.d, right.d, o_.tracking);
+  }
+
   double midpoint(double a, double b) const {
     if (o_.logarithmic && a * b > 0.0) return std::copysign(std::sqrt(a * b), a);
     return 0.5 * (a + b);
@@ -205,9 +229,9 @@ class Engine {
   /// falling back to halving when the secant step leaves the inner part of the bracket, with the
   /// branch tracked from the start side at every trial point.
   void bisect(int b, const Point& right) {
-    EigenDecomposition lo = last_.d;
+    Point lo = last_;
     double lo_p = last_.p, hi_p = right.p;
-    std::complex<double> lo_z = lo.values(b), hi_z = right.d.values(b);
+    std::complex<double> lo_z = lo.d.values(b), hi_z = right.d.values(b);
     double f_lo = lo_z.real(), f_hi = hi_z.real();  // Illinois-scaled function values
     const bool start_negative = lo_z.real() < 0.0;
     int side = 0;  // which end moved last: -1 lo, +1 hi
@@ -223,16 +247,16 @@ class Engine {
       if (it > 0 && std::abs(pm - previous) <= o_.crossing_tolerance * scale) break;
       previous = pm;
       Point mid = evaluate(pm, false);
-      const std::vector<int> order = match_branches(lo, mid.d, o_.tracking);
-      EigenDecomposition tracked = reorder(mid.d, order);
-      const std::complex<double> z = tracked.values(b);
+      const std::vector<int> order = track(lo, mid);
+      mid.d = reorder(mid.d, order);
+      const std::complex<double> z = mid.d.values(b);
       if (std::abs(z.real()) <= 1e-15 * std::max(1.0, std::abs(z))) {
         lo_p = hi_p = pm;
         lo_z = hi_z = z;
         break;
       }
       if ((z.real() < 0.0) == start_negative) {
-        lo = std::move(tracked);
+        lo = std::move(mid);
         lo_p = pm;
         lo_z = z;
         f_lo = z.real();
