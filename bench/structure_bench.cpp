@@ -41,9 +41,8 @@ BeamModel beam_of_size(int dofs) {
   return b;
 }
 
-double shift_of(const ase::SparseMatrix& M, const ase::SparseMatrix& K) {
-  return -1e-9 * K.diagonal().cwiseAbs().maxCoeff() / M.diagonal().cwiseAbs().maxCoeff();
-}
+// The beam is clamped (K positive definite): shift 0, the same in both codes.
+double shift_of(const ase::SparseMatrix&, const ase::SparseMatrix&) { return 0.0; }
 
 void BM_Assemble(benchmark::State& st) {
   const BeamModel b = beam_of_size(static_cast<int>(st.range(0)));

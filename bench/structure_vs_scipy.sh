@@ -19,7 +19,7 @@ import scipy.io, scipy.sparse.linalg as sla
 d, nev = sys.argv[1], int(sys.argv[2])
 M = scipy.io.mmread(d + "/M.mtx").tocsc()
 K = scipy.io.mmread(d + "/K.mtx").tocsc()
-shift = -1e-9 * abs(K.diagonal()).max() / abs(M.diagonal()).max()
+shift = 0.0  # clamped beam, K positive definite (same shift as asekit)
 t0 = time.perf_counter()
 w, v = sla.eigsh(K, k=nev, M=M, sigma=shift, which="LM", tol=1e-12)
 t = time.perf_counter() - t0

@@ -194,11 +194,16 @@ ModalResult compute_modes(const SparseMatrix& M, const SparseMatrix& G, const Sp
   } else {
     r.method = "sparse-lanczos-cholmod";
     const int nb = std::min(n - 1, has_g ? count + o.basis_extra : count);
-    // Shift slightly below zero so rigid-body modes (K singular) still factor.
-    const double scale = K.diagonal().cwiseAbs().maxCoeff() /
-                         std::max(M.diagonal().cwiseAbs().maxCoeff(), 1e-300);
-    const double shift = -1e-9 * scale;
-    SymmetricModes s = lowest_modes_sparse(M, K, nb, shift);
+    // Shift 0 when K factors (a held structure: best separation of the lowest modes);
+    // otherwise slightly below zero so rigid-body modes (K singular) factor too.
+    SymmetricModes s;
+    try {
+      s = lowest_modes_sparse(M, K, nb, 0.0);
+    } catch (const NumericalError&) {
+      const double scale = K.diagonal().cwiseAbs().maxCoeff() /
+                           std::max(M.diagonal().cwiseAbs().maxCoeff(), 1e-300);
+      s = lowest_modes_sparse(M, K, nb, -1e-9 * scale);
+    }
     if (!has_g) align_clusters(s, M, kinds);
     if (has_g) {
       r.method += "+projected-quadratic";
