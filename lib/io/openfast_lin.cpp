@@ -158,12 +158,19 @@ SignalList read_table(LinReader& r, int n, bool is_state, const char* what) {
                         " table: found '" + trim(l) +
                         "', expected 'index value T|F derivative-order description'");
     const std::string& order_text = toks[flag + 1].first;
-    if (order_text.size() != 1 || order_text[0] < '0' || order_text[0] > '2')
+    const bool has_order =
+        order_text.size() == 1 && std::isdigit(static_cast<unsigned char>(order_text[0]));
+    if (has_order && order_text[0] > '2')
       r.fail(r.pos, std::string("derivative order of ") + what + " " + std::to_string(k + 1) +
                         " is '" + order_text + "', expected 0, 1 or 2");
-    const std::string description = trim(std::string_view(l).substr(toks[flag + 1].second));
-    out.push_back(signal_from_row(r, r.pos, toks[flag].first == "T", order_text[0] - '0',
-                                  description, is_state));
+    if (!has_order && is_state)
+      r.fail(r.pos, std::string("state ") + std::to_string(k + 1) +
+                        " has no derivative order (found '" + order_text + "', expected 1 or 2)");
+    // Older OpenFAST tables of inputs and outputs have no "Derivative Order" column: order 0.
+    const size_t description_start = has_order ? toks[flag + 1].second : toks[flag].second;
+    const std::string description = trim(std::string_view(l).substr(description_start));
+    out.push_back(signal_from_row(r, r.pos, toks[flag].first == "T",
+                                  has_order ? order_text[0] - '0' : 0, description, is_state));
   }
   // Descriptions can repeat (two modules with the same channel): keep names unique.
   std::set<std::string> seen;

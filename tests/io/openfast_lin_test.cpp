@@ -187,6 +187,17 @@ TEST(OpenFastLin, OverflowInSimulationInformation) {
                                                  HasSubstr(": line 9: 'Rotor Speed' is '******'")));
 }
 
+TEST(OpenFastLin, InputTableWithoutDerivativeOrderColumn) {
+  const fs::path src = openfast("nrel5mw_bladeonly.1.lin");
+  REQUIRE_DATA(src);
+  const fs::path p =
+      patched(src, "F               0         ED Yaw moment, Nm", "F         ED Yaw moment, Nm");
+  const StateSpace s = read_openfast_lin(p);
+  EXPECT_EQ(s.inputs()[1].name, "ED_Yaw_moment");
+  EXPECT_EQ(s.inputs()[1].derivative_order, 0);
+  EXPECT_EQ(s.inputs()[1].unit, "Nm");
+}
+
 TEST(OpenFastLin, TruncatedMatrixIsAnError) {
   const fs::path src = openfast("nrel5mw_bladeonly.1.lin");
   REQUIRE_DATA(src);
