@@ -25,6 +25,7 @@ FitReport make_fit_report(const GafTable& t, const RationalFit& f, const FitOpti
     ss += e.cwiseAbs2();
   }
   double sum_sq = 0.0;
+  const double floor = std::max(o.normalization_floor, 0.0) * mag.maxCoeff();
   for (int j = 0; j < nc; ++j)
     for (int i = 0; i < nm; ++i) {
       ElementFitError e;
@@ -34,7 +35,8 @@ FitReport make_fit_report(const GafTable& t, const RationalFit& f, const FitOpti
       e.max_magnitude = mag(i, j);
       e.max_error = mx(i, j);
       e.rms_error = std::sqrt(ss(i, j) / nk);
-      e.normalized_error = mag(i, j) > 0.0 ? mx(i, j) / mag(i, j) : 0.0;
+      const double ref = std::max(mag(i, j), floor);
+      e.normalized_error = ref > 0.0 ? mx(i, j) / ref : 0.0;
       if (e.normalized_error >= r.max_normalized_error) {
         r.max_normalized_error = e.normalized_error;
         r.worst_element = e.row_name + "/" + e.column_name;

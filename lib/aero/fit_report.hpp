@@ -18,7 +18,9 @@ struct ElementFitError {
   double max_magnitude = 0.0;   ///< max_k |Q_ij(k)| (data)
   double max_error = 0.0;       ///< max_k |fit - data|
   double rms_error = 0.0;       ///< sqrt(mean_k |fit - data|^2)
-  double normalized_error = 0.0;  ///< max_error / max_magnitude (0 for an all-zero element)
+  /// max_error / max(max_magnitude, floor * largest magnitude of the table), floor =
+  /// FitOptions::normalization_floor (0 when the whole table is zero).
+  double normalized_error = 0.0;
 };
 
 struct FitReport {

@@ -140,22 +140,21 @@ namespace {
 GafSet read_op4_source(const Reader& r, const fs::path& dir) {
   const fs::path op4 = dir / r.text("/op4/file");
   const std::string name = r.has("/op4/matrix") ? r.text("/op4/matrix") : "QHH";
-  std::vector<double> mach, k;
+  std::vector<MachK> pairs;
   double refc = r.number_or("/op4/reference_chord", 0.0);
-  if (r.has("/op4/bdf")) {
+  if (r.has("/op4/mach") || r.has("/op4/k")) {
+    // Explicit lists act as one MKAERO1 card.
+    pairs = mkaero_pairs(r.numbers("/op4/mach"), r.numbers("/op4/k"));
+  } else if (r.has("/op4/bdf")) {
     const NastranAeroCards cards = read_nastran_aero_cards(dir / r.text("/op4/bdf"));
-    mach = cards.mach;
-    k = cards.k;
+    pairs = cards.pairs;
     if (refc <= 0.0) refc = cards.refc;
   }
-  if (r.has("/op4/mach")) mach = r.numbers("/op4/mach");
-  if (r.has("/op4/k")) k = r.numbers("/op4/k");
-  if (mach.empty() || k.empty())
-    r.fail("/op4", "expected bdf (MKAERO1 cards) or both mach and k lists");
+  if (pairs.empty()) r.fail("/op4", "expected bdf (MKAERO1 cards) or both mach and k lists");
   if (!(refc > 0.0))
     r.fail("/op4/reference_chord", "no reference chord (AERO REFC in the deck, or reference_chord)");
   const auto matrices = aero_detail::read_op4_matrices(op4, name);
-  GafSet set = gaf_set_from_qhh_matrices(matrices, mach, k, refc, op4.string());
+  GafSet set = gaf_set_from_qhh_matrices(matrices, pairs, refc, op4.string());
   const auto names = r.names("/modes");
   for (auto& t : set.tables) {
     if (!names.empty()) {
@@ -280,33 +279,44 @@ void write_gaf_set(const GafSet& set, const fs::path& yaml_path) {
   write_text_atomically(yaml_path, [&](std::ostream& out) { emit_yaml_tree(t, out); });
 }
 
+std::vector<MachK> mkaero_pairs(const std::vector<double>& mach, const std::vector<double>& k) {
+  std::vector<MachK> pairs;
+  for (double m : mach)
+    for (double kk : k) pairs.push_back({m, kk});
+  return pairs;
+}
+
 GafSet gaf_set_from_qhh_matrices(const std::vector<ComplexMatrix>& matrices,
-                                 const std::vector<double>& mach, const std::vector<double>& k,
-                                 double refc, const std::string& source) {
-  if (matrices.size() != mach.size() * k.size())
+                                 const std::vector<MachK>& pairs, double refc,
+                                 const std::string& source) {
+  std::vector<double> machs;
+  for (const auto& p : pairs)
+    if (std::find(machs.begin(), machs.end(), p.mach) == machs.end()) machs.push_back(p.mach);
+  if (matrices.size() != pairs.size())
     throw InputError(source + ": found " + std::to_string(matrices.size()) +
-                     " QHH matrices, expected " + std::to_string(mach.size()) + " Mach x " +
-                     std::to_string(k.size()) + " k = " + std::to_string(mach.size() * k.size()) +
-                     " (one per MKAERO pair); check the k and Mach lists");
+                     " QHH matrices, expected " + std::to_string(pairs.size()) + " (" +
+                     std::to_string(machs.size()) + " Mach x " +
+                     std::to_string(machs.empty() ? 0 : pairs.size() / machs.size()) +
+                     " k, one per MKAERO pair); check the k and Mach lists");
   GafSet set;
-  std::size_t n = 0;
-  for (double m : mach) {
+  for (double m : machs) {
     GafTable t;
     t.mach = m;
     t.reference_length = refc;
     t.reference_kind = ReferenceLength::chord;
     t.source = source;
-    std::vector<std::pair<double, ComplexMatrix>> byk;
-    for (double kk : k) byk.emplace_back(kk, matrices[n++]);
+    std::vector<std::pair<double, const ComplexMatrix*>> byk;
+    for (std::size_t n = 0; n < pairs.size(); ++n)
+      if (pairs[n].mach == m) byk.emplace_back(pairs[n].k, &matrices[n]);
     // MKAERO1 cards may list k in any order; tables are increasing in k.
     std::stable_sort(byk.begin(), byk.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-    for (auto& [kk, q] : byk) {
-      if (q.rows() != q.cols())
+    for (const auto& [kk, q] : byk) {
+      if (q->rows() != q->cols())
         throw InputError(source + ": QHH at Mach " + format_double(m) + ", k " + format_double(kk) +
-                         " is " + std::to_string(q.rows()) + " x " + std::to_string(q.cols()) +
+                         " is " + std::to_string(q->rows()) + " x " + std::to_string(q->cols()) +
                          ", expected a square modes x modes matrix");
       t.k.push_back(kk);
-      t.qhh.push_back(q);
+      t.qhh.push_back(*q);
     }
     set.tables.push_back(std::move(t));
   }
@@ -371,8 +381,6 @@ NastranAeroCards read_nastran_aero_cards(const fs::path& bdf) {
   std::vector<std::vector<std::string>> cards;
   collect_cards(bdf, cards, 0);
   NastranAeroCards out;
-  std::vector<double> first_machs;
-  bool first = true;
   auto add = [](std::vector<double>& v, double x) {
     if (std::find(v.begin(), v.end(), x) == v.end()) v.push_back(x);
   };
@@ -383,17 +391,17 @@ NastranAeroCards read_nastran_aero_cards(const fs::path& bdf) {
         double m = 0.0;
         if (!c[i].empty() && parse_double(c[i], m)) machs.push_back(m);
       }
-      // Only a full Mach x k grid maps onto per-Mach tables in MKAERO order.
-      if (!first && machs != first_machs)
-        throw InputError(bdf.string() + ": MKAERO1 cards with different Mach lists; the (Mach, k) "
-                         "pairs are not a full grid: give the k and Mach lists explicitly");
-      first = false;
-      first_machs = machs;
-      for (double m : machs) add(out.mach, m);
+      std::vector<double> ks;
       for (std::size_t i = 9; i < c.size(); ++i) {
         double k = 0.0;
-        if (!c[i].empty() && parse_double(c[i], k)) add(out.k, k);
+        if (!c[i].empty() && parse_double(c[i], k)) ks.push_back(k);
       }
+      if (machs.empty() || ks.empty())
+        throw InputError(bdf.string() + ": MKAERO1 card without Mach numbers or reduced frequencies");
+      for (double m : machs) add(out.mach, m);
+      for (double k : ks) add(out.k, k);
+      const auto p = mkaero_pairs(machs, ks);
+      out.pairs.insert(out.pairs.end(), p.begin(), p.end());
     } else if (c[0] == "AERO" && c.size() > 3) {
       if (!parse_double(c[3], out.refc))
         throw InputError(bdf.string() + ": AERO card REFC field '" + c[3] + "', expected a number");

@@ -43,7 +43,11 @@ struct FitOptions {
   double exact_at_k = -1.0;      ///< > 0: fit also exact at this k (must be a table point)
   bool use_a1 = true;            ///< false: A1 = 0 (e.g. R. T. Jones' form of C(k))
   bool use_a2 = true;            ///< false: A2 = 0 (apparent-mass term dropped)
-  bool normalize_elements = true;  ///< weight each element by 1 / max_k |Q_ij(k)|
+  /// Weight each element by 1 / max(max_k |Q_ij(k)|, normalization_floor * max_ijk |Q|): small
+  /// elements count as much as large ones, but numerical noise (Nastran's 1e-17 entries of
+  /// antisymmetric couplings) is not fitted as data.
+  bool normalize_elements = true;
+  double normalization_floor = 1e-3;
   Matrix element_weights;        ///< modes x columns extra weights (empty: 1)
   std::vector<double> frequency_weights;  ///< one per table k (empty: 1)
   /// Minimum state: iterations of the alternating D / E least squares and relative tolerance

@@ -324,10 +324,12 @@ Prepared prepare(const GafTable& t, const FitOptions& o) {
     Matrix mx = Matrix::Zero(nm, nc);
     for (int l = 0; l < t.num_k(); ++l) mx = mx.cwiseMax(t.all_columns(l).cwiseAbs());
     overall = mx.maxCoeff();
+    const double floor = std::max(o.normalization_floor, 0.0) * overall;
     for (int j = 0; j < nc; ++j)
-      for (int i = 0; i < nm; ++i)
-        p.w_el(i, j) = mx(i, j) > 1e-12 * overall ? 1.0 / mx(i, j)
-                                                    : (overall > 0.0 ? 1.0 / overall : 1.0);
+      for (int i = 0; i < nm; ++i) {
+        const double m = std::max(mx(i, j), floor);
+        p.w_el(i, j) = m > 0.0 ? 1.0 / m : 1.0;
+      }
   }
   if (o.element_weights.size() > 0) {
     if (o.element_weights.rows() != nm || o.element_weights.cols() != nc)

@@ -116,18 +116,25 @@ TEST(NastranCards, BahDeck) {
   EXPECT_DOUBLE_EQ(c.k[8], 2.0);
   EXPECT_DOUBLE_EQ(c.k.back(), 10.0);
   EXPECT_DOUBLE_EQ(c.refc, 4.0);
+  // Nastran's QHH order: card by card, Mach-major within a card.
+  ASSERT_EQ(c.pairs.size(), 30u);
+  EXPECT_EQ(c.pairs[7], (MachK{0.0, 1.5}));
+  EXPECT_EQ(c.pairs[8], (MachK{0.2, 0.001}));
+  EXPECT_EQ(c.pairs[16], (MachK{0.0, 2.0}));
+  EXPECT_EQ(c.pairs[29], (MachK{0.2, 10.0}));
 }
 
 TEST(NastranCards, MatrixCountMustMatchTheLists) {
   std::vector<ComplexMatrix> q(29, ComplexMatrix::Identity(3, 3));
   std::vector<double> k(15);
   for (int i = 0; i < 15; ++i) k[static_cast<std::size_t>(i)] = 0.1 * (i + 1);
-  EXPECT_THROW(gaf_set_from_qhh_matrices(q, {0.0, 0.2}, k, 4.0, "x.op4"), InputError);
+  const auto pairs = mkaero_pairs({0.0, 0.2}, k);
+  EXPECT_THROW(gaf_set_from_qhh_matrices(q, pairs, 4.0, "x.op4"), InputError);
   q.push_back(ComplexMatrix::Identity(3, 3));
-  const GafSet s = gaf_set_from_qhh_matrices(q, {0.0, 0.2}, k, 4.0, "x.op4");
+  const GafSet s = gaf_set_from_qhh_matrices(q, pairs, 4.0, "x.op4");
   EXPECT_DOUBLE_EQ(s.tables[1].semichord(), 2.0);
   q[3] = ComplexMatrix::Zero(3, 2);
-  EXPECT_THROW(gaf_set_from_qhh_matrices(q, {0.0, 0.2}, k, 4.0, "x.op4"), InputError);
+  EXPECT_THROW(gaf_set_from_qhh_matrices(q, pairs, 4.0, "x.op4"), InputError);
 }
 
 }  // namespace
