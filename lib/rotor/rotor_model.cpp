@@ -1,0 +1,398 @@
+#include "rotor/rotor_model.hpp"
+
+#include <Eigen/LU>
+#include <cmath>
+#include <numbers>
+
+#include "core/error.hpp"
+
+namespace ase {
+
+namespace {
+
+constexpr double pi = std::numbers::pi;
+
+template <typename T>
+using Vec3 = Eigen::Matrix<T, 3, 1>;
+
+// Omega x v and Omega x (Omega x v) for Omega along z.
+template <typename T>
+Vec3<T> spin(const Vec3<T>& v, double omega) {
+  return Vec3<T>(-omega * v(1), omega * v(0), v(2) * 0.0);  // v(2)*0 keeps the gradient size
+}
+template <typename T>
+Vec3<T> centripetal(const Vec3<T>& v, double omega) {
+  return Vec3<T>(-omega * omega * v(0), -omega * omega * v(1), v(2) * 0.0);
+}
+
+// Gauss-Legendre nodes and weights on [0, 1] (Golub-Welsch through the symmetric eigenproblem).
+void gauss_legendre(int n, std::vector<double>& x, std::vector<double>& w) {
+  Matrix J = Matrix::Zero(n, n);
+  for (int i = 1; i < n; ++i) {
+    const double b = i / std::sqrt(4.0 * i * i - 1.0);
+    J(i, i - 1) = J(i - 1, i) = b;
+  }
+  Eigen::SelfAdjointEigenSolver<Matrix> es(J);
+  x.resize(static_cast<size_t>(n));
+  w.resize(static_cast<size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    x[static_cast<size_t>(i)] = 0.5 * (es.eigenvalues()(i) + 1.0);
+    w[static_cast<size_t>(i)] = es.eigenvectors()(0, i) * es.eigenvectors()(0, i);  // sums to 1
+  }
+}
+
+// Solves M x = b by Gaussian elimination with partial pivoting, written with binary operators
+// only so that it is valid for AutoDiff scalars (Eigen's LU uses compound assignments, which
+// AutoDiffScalar does not make coherent when some entries are constants).
+template <typename T>
+VectorT<T> solve_small(Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic> M, VectorT<T> b) {
+  using std::abs;
+  const Eigen::Index n = b.size();
+  for (Eigen::Index k = 0; k < n; ++k) {
+    Eigen::Index piv = k;
+    for (Eigen::Index i = k + 1; i < n; ++i)
+      if (abs(M(i, k)) > abs(M(piv, k))) piv = i;
+    if (piv != k) {
+      M.row(k).swap(M.row(piv));
+      std::swap(b(k), b(piv));
+    }
+    if (abs(M(k, k)) == T(0.0)) throw NumericalError("rotor: the mass matrix is singular");
+    for (Eigen::Index i = k + 1; i < n; ++i) {
+      const T f = M(i, k) / M(k, k);
+      for (Eigen::Index j = k; j < n; ++j) M(i, j) = M(i, j) - f * M(k, j);
+      b(i) = b(i) - f * b(k);
+    }
+  }
+  VectorT<T> x(n);
+  for (Eigen::Index i = n - 1; i >= 0; --i) {
+    T acc = b(i);
+    for (Eigen::Index j = i + 1; j < n; ++j) acc = acc - M(i, j) * x(j);
+    x(i) = acc / M(i, i);
+  }
+  return x;
+}
+
+void require(bool ok, const std::string& name, double value, const std::string& expected) {
+  if (!ok)
+    throw InputError("rotor: " + name + " = " + std::to_string(value) + ", expected " + expected);
+}
+
+Signal make_signal(std::string name, std::string unit, std::string description, Frame frame = Frame::fixed,
+                   int blade = 0) {
+  Signal s;
+  s.name = std::move(name);
+  s.unit = std::move(unit);
+  s.description = std::move(description);
+  s.frame = frame;
+  s.blade = blade;
+  return s;
+}
+
+}  // namespace
+
+void RotorParameters::validate() const {
+  require(num_blades >= 1, "num_blades", num_blades, "at least 1");
+  require(radius > 0, "radius", radius, "a positive length (m)");
+  require(hinge_offset >= 0 && hinge_offset < radius, "hinge_offset", hinge_offset,
+          "between 0 and the radius (m); negative hinge offsets are not physical");
+  require(blade_mass_per_length > 0, "blade_mass_per_length", blade_mass_per_length, "a positive mass (kg/m)");
+  require(flap_spring >= 0, "flap_spring", flap_spring, ">= 0 (N m/rad)");
+  require(flap_damper >= 0, "flap_damper", flap_damper, ">= 0 (N m s/rad)");
+  require(lag_spring >= 0, "lag_spring", lag_spring, ">= 0 (N m/rad)");
+  require(lag_damper >= 0, "lag_damper", lag_damper, ">= 0 (N m s/rad)");
+  require(air_density >= 0, "air_density", air_density, ">= 0 (kg/m^3)");
+  require(chord > 0, "chord", chord, "a positive length (m)");
+  require(tip_loss > 0 && tip_loss <= 1, "tip_loss", tip_loss, "in (0, 1]");
+  require(quadrature_points >= 2 && quadrature_points <= 64, "quadrature_points", quadrature_points, "2 to 64");
+  require(rotor_speed > 0, "rotor_speed", rotor_speed, "a positive rotor speed (rad/s)");
+  require(advance_ratio >= 0, "advance_ratio", advance_ratio, ">= 0");
+  if (hub) {
+    require(hub_mass > 0, "hub_mass", hub_mass, "a positive mass (kg) when the hub moves");
+    require(hub_spring_x >= 0 && hub_spring_y >= 0, "hub_spring", std::min(hub_spring_x, hub_spring_y), ">= 0 (N/m)");
+    require(hub_damper_x >= 0 && hub_damper_y >= 0, "hub_damper", std::min(hub_damper_x, hub_damper_y), ">= 0 (N s/m)");
+  }
+}
+
+double RotorParameters::flap_inertia() const {
+  const double L = radius - hinge_offset;
+  return blade_mass_per_length * L * L * L / 3.0;
+}
+
+double RotorParameters::lock_number() const {
+  const double L = radius - hinge_offset;
+  return air_density * lift_slope * chord * L * L * L * L / flap_inertia();
+}
+
+double RotorParameters::flap_frequency_per_rev() const {
+  const double L = radius - hinge_offset;
+  return std::sqrt(1.0 + 1.5 * hinge_offset / L + flap_spring / (flap_inertia() * rotor_speed * rotor_speed));
+}
+
+RotorModel::RotorModel(RotorParameters p) : p_(std::move(p)) {
+  p_.validate();
+  const int N = p_.num_blades;
+  nq_ = N + (p_.lag ? N : 0) + (p_.hub ? 2 : 0);
+  gauss_legendre(p_.quadrature_points, gauss_s_, gauss_w_);
+  const double span = p_.tip_loss * p_.radius - p_.hinge_offset;
+  if (!(span > 0)) throw InputError("rotor: tip_loss * radius must lie outboard of the hinge");
+  for (size_t k = 0; k < gauss_s_.size(); ++k) {
+    gauss_s_[k] *= span;
+    gauss_w_[k] *= span;
+  }
+  SignalList q;
+  for (int b = 1; b <= N; ++b)
+    q.push_back(make_signal("beta_" + std::to_string(b), "rad", "blade " + std::to_string(b) + " flap angle",
+                            Frame::rotating, b));
+  if (p_.lag)
+    for (int b = 1; b <= N; ++b)
+      q.push_back(make_signal("zeta_" + std::to_string(b), "rad", "blade " + std::to_string(b) + " lag angle",
+                              Frame::rotating, b));
+  if (p_.hub) {
+    q.push_back(make_signal("hub_x", "m", "hub in-plane displacement, x aft"));
+    q.push_back(make_signal("hub_y", "m", "hub in-plane displacement, y to the advancing side"));
+  }
+  for (auto s : q) {
+    s.derivative_order = 2;
+    s.kind = StateKind::displacement;
+    states_.push_back(s);
+  }
+  for (auto s : q) {
+    s.name += "_dot";
+    s.unit += "/s";
+    s.description += " rate";
+    s.derivative_order = 2;
+    s.kind = StateKind::rate;
+    states_.push_back(s);
+  }
+  inputs_ = {make_signal("theta0", "rad", "collective pitch"),
+             make_signal("theta1c", "rad", "lateral cyclic pitch (cos psi)"),
+             make_signal("theta1s", "rad", "longitudinal cyclic pitch (sin psi)")};
+  disturbances_ = {make_signal("u_gust", "m/s", "gust along hub x (aft)"),
+                   make_signal("v_gust", "m/s", "gust along hub y"),
+                   make_signal("w_gust", "m/s", "vertical gust, up")};
+  outputs_ = {make_signal("thrust", "N", "rotor thrust along the shaft (aerodynamic)"),
+              make_signal("CT", "", "thrust coefficient T / (rho pi R^2 (Omega R)^2)"),
+              make_signal("torque", "N*m", "aerodynamic torque required"),
+              make_signal("hub_force_x", "N", "force on the hub along x (hinge shears)"),
+              make_signal("hub_force_y", "N", "force on the hub along y (hinge shears)"),
+              make_signal("hub_moment_x", "N*m", "moment on the hub about x (roll)"),
+              make_signal("hub_moment_y", "N*m", "moment on the hub about y (pitch)")};
+  for (int b = 1; b <= N; ++b)
+    outputs_.push_back(make_signal("flap_moment_" + std::to_string(b), "N*m",
+                                   "blade " + std::to_string(b) + " flap hinge spring and damper moment",
+                                   Frame::rotating, b));
+}
+
+double RotorModel::period() const { return 2.0 * pi / p_.rotor_speed; }
+
+double RotorModel::thrust_normalization() const {
+  const double vt = p_.rotor_speed * p_.radius;
+  return p_.air_density * pi * p_.radius * p_.radius * vt * vt;
+}
+
+OperatingPoint RotorModel::operating_point() const {
+  OperatingPoint op;
+  op.set(op::rotor_speed, p_.rotor_speed, "rad/s");
+  op.set("advance_ratio", p_.advance_ratio, "");
+  op.set("inflow_ratio", p_.inflow_ratio, "");
+  op.set(op::density, p_.air_density, "kg/m^3");
+  op.set("num_blades", p_.num_blades, "");
+  op.set_info("model", "asekit rigid-blade rotor (lib/rotor/rotor_model.hpp)");
+  return op;
+}
+
+template <typename T>
+void RotorModel::evaluate_all(double t, const VectorT<T>& q, const VectorT<T>& qd, const VectorT<T>& qdd,
+                              const VectorT<T>& u, const VectorT<T>& w, VectorT<T>* res,
+                              VectorT<T>* out) const {
+  using std::atan2, std::cos, std::sin, std::sqrt;
+  const int N = p_.num_blades;
+  const double Om = p_.rotor_speed, R = p_.radius, e = p_.hinge_offset, m = p_.blade_mass_per_length;
+  const double L = R - e, Mb = m * L, Sb = m * L * L / 2.0, Ib = m * L * L * L / 3.0;
+  const double half_rho_c = 0.5 * p_.air_density * p_.chord;
+  const int iz = N, ih = N + (p_.lag ? N : 0);
+  // A zero that carries a full-size zero gradient: every constant below is built from it, so no
+  // AutoDiff expression mixes a seeded gradient with an empty one (Eigen cannot reconcile those
+  // inside nested expressions).
+  const T zero = q(0) * 0.0;
+
+  const T xh_dd = p_.hub ? qdd(ih) : zero, yh_dd = p_.hub ? qdd(ih + 1) : zero;
+  const T xh_d = p_.hub ? qd(ih) : zero, yh_d = p_.hub ? qd(ih + 1) : zero;
+  // Air velocity relative to the hub axes (inertial components).
+  const T Vx = w(0) + p_.advance_ratio * Om * R, Vy = w(1), Vz = w(2) - p_.inflow_ratio * Om * R;
+
+  // Accumulations are written a = a + b: AutoDiffScalar's += does not reconcile a zero-length
+  // derivative vector (a constant) with a seeded one.
+  VectorT<T> r = VectorT<T>::Constant(nq_, zero);
+  Vec3<T> hub_force = Vec3<T>::Constant(zero), hub_moment = Vec3<T>::Constant(zero);
+  T thrust = zero, torque = zero;
+  VectorT<T> flap_moment(N);
+
+  for (int b = 0; b < N; ++b) {
+    const double psi = Om * t + 2.0 * pi * b / N, cp = std::cos(psi), sp = std::sin(psi);
+    const T beta = q(b), beta_d = qd(b), beta_dd = qdd(b);
+    const T zeta = p_.lag ? q(iz + b) : zero, zeta_d = p_.lag ? qd(iz + b) : zero,
+            zeta_dd = p_.lag ? qdd(iz + b) : zero;
+    const T cb = cos(beta), sb = sin(beta), cz = cos(zeta), sz = sin(zeta);
+    // Blade direction u(beta, zeta) in the rotating frame (e_r, e_t, z) and its derivatives.
+    const Vec3<T> uvec(cb * cz, -cb * sz, sb);
+    const Vec3<T> u_b(-sb * cz, sb * sz, cb), u_z(-cb * sz, -cb * cz, zero);
+    const Vec3<T> u_bb(-cb * cz, cb * sz, -sb), u_bz(sb * sz, sb * cz, zero), u_zz(-cb * cz, cb * sz, zero);
+    const Vec3<T> u_dot = u_b * beta_d + u_z * zeta_d;
+    const Vec3<T> u_ddot = u_b * beta_dd + u_z * zeta_dd + u_bb * (beta_d * beta_d) +
+                           u_bz * (2.0 * beta_d * zeta_d) + u_zz * (zeta_d * zeta_d);
+    const Vec3<T> hinge(zero + e, zero, zero);
+    // Hub motion in the rotating frame.
+    const Vec3<T> ah(xh_dd * cp + yh_dd * sp, -xh_dd * sp + yh_dd * cp, zero);
+    const Vec3<T> vh(xh_d * cp + yh_d * sp, -xh_d * sp + yh_d * cp, zero);
+    // Inertia: the acceleration of a point at s from the hinge is a0 + s a1.
+    const Vec3<T> a0 = ah + centripetal(hinge, Om);
+    const Vec3<T> a1 = centripetal(uvec, Om) + 2.0 * spin(u_dot, Om) + u_ddot;
+    const T Qb_inertia = u_b.dot(Sb * a0 + Ib * a1);
+    const T Qz_inertia = u_z.dot(Sb * a0 + Ib * a1);
+    const Vec3<T> F_inertia = Mb * a0 + Sb * a1;  // integral of m a ds
+
+    // Aerodynamics by Gauss quadrature along the blade.
+    const Vec3<T> air(Vx * cp + Vy * sp, -Vx * sp + Vy * cp, Vz);
+    const Vec3<T> t_sec(sz, cz, zero);       // chord direction, toward the leading edge
+    const Vec3<T> n_sec = uvec.cross(t_sec);  // section normal, up
+    const T theta_b = u(0) + u(1) * cp + u(2) * sp;
+    Vec3<T> F_aero = Vec3<T>::Constant(zero), M_aero = Vec3<T>::Constant(zero);
+    T Qb_aero = zero, Qz_aero = zero;
+    for (size_t k = 0; k < gauss_s_.size(); ++k) {
+      const double s = gauss_s_[k], wk = gauss_w_[k];
+      const Vec3<T> pos = hinge + s * uvec;
+      const Vec3<T> vel = vh + spin(pos, Om) + s * u_dot;
+      const Vec3<T> W = air - vel;
+      const T UT = -W.dot(t_sec), UP = -W.dot(n_sec);
+      const T theta = theta_b + p_.twist * (e + s) / R;
+      T Fn, Ft;
+      if (p_.aero == BladeAero::linear) {
+        const T lift = half_rho_c * p_.lift_slope * (theta * UT * UT - UP * UT);
+        Fn = lift;
+        Ft = -(half_rho_c * p_.lift_slope * (theta * UT * UP - UP * UP) + half_rho_c * p_.profile_drag * UT * UT);
+      } else {
+        const T U2 = UT * UT + UP * UP, U = sqrt(U2 + 1e-300);
+        const T phi = atan2(UP, UT);
+        T alpha = theta - phi;
+        // Wrap to [-pi/2, pi/2]: a reversed section works as a flat plate.
+        while (alpha > T(pi / 2)) alpha = alpha - pi;
+        while (alpha < T(-pi / 2)) alpha = alpha + pi;
+        const T lift = half_rho_c * U2 * p_.lift_slope * alpha, drag = half_rho_c * U2 * p_.profile_drag;
+        Fn = (lift * UT - drag * UP) / U;
+        Ft = -(lift * UP + drag * UT) / U;
+      }
+      const Vec3<T> F = Ft * t_sec + Fn * n_sec;
+      F_aero = F_aero + (wk * F);
+      M_aero = M_aero + (wk * pos.cross(F));
+      Qb_aero = Qb_aero + (wk * s * u_b.dot(F));
+      Qz_aero = Qz_aero + (wk * s * u_z.dot(F));
+    }
+
+    const T Mflap = p_.flap_spring * beta + p_.flap_damper * beta_d;
+    const T Mlag = p_.lag ? T(p_.lag_spring * zeta + p_.lag_damper * zeta_d) : zero;
+    r(b) = Qb_inertia + Mflap - Qb_aero;
+    if (p_.lag) r(iz + b) = Qz_inertia + Mlag - Qz_aero;
+    // Force the blade puts on the hub through the hinge, and the moment about the hub centre.
+    // Flap up is a rotation about -e_t and lag a rotation about -z, so the springs' reactions on
+    // the hub are -M_flap e_t and -M_lag z.
+    const Vec3<T> F_hinge = F_aero - F_inertia;
+    const Vec3<T> M_hub_b = hinge.cross(F_hinge) - Vec3<T>(zero, Mflap, Mlag);
+    // Rotating -> hub axes.
+    auto to_hub = [cp, sp](const Vec3<T>& v) { return Vec3<T>(v(0) * cp - v(1) * sp, v(0) * sp + v(1) * cp, v(2)); };
+    hub_force = hub_force + (to_hub(F_hinge));
+    hub_moment = hub_moment + (to_hub(M_hub_b));
+    if (p_.hub) {
+      const Vec3<T> Fi = to_hub(F_inertia), Fa = to_hub(F_aero);
+      r(ih) = r(ih) + (Fi(0) - Fa(0));
+      r(ih + 1) = r(ih + 1) + (Fi(1) - Fa(1));
+    }
+    thrust = thrust + (F_aero(2));
+    torque = torque + (-M_aero(2));
+    flap_moment(b) = Mflap;
+  }
+  if (p_.hub) {
+    r(ih) = r(ih) + (p_.hub_mass * xh_dd + p_.hub_damper_x * xh_d + p_.hub_spring_x * q(ih));
+    r(ih + 1) = r(ih + 1) + (p_.hub_mass * yh_dd + p_.hub_damper_y * yh_d + p_.hub_spring_y * q(ih + 1));
+  }
+  if (res) *res = r;
+  if (out) {
+    out->resize(static_cast<Eigen::Index>(outputs_.size()));
+    (*out)(0) = thrust;
+    (*out)(1) = thrust / thrust_normalization();
+    (*out)(2) = torque;
+    (*out)(3) = hub_force(0);
+    (*out)(4) = hub_force(1);
+    (*out)(5) = hub_moment(0);
+    (*out)(6) = hub_moment(1);
+    for (int b = 0; b < N; ++b) (*out)(7 + b) = flap_moment(b);
+  }
+}
+
+template <typename T>
+VectorT<T> RotorModel::residual(double t, const VectorT<T>& q, const VectorT<T>& qd, const VectorT<T>& qdd,
+                                const VectorT<T>& u, const VectorT<T>& w) const {
+  VectorT<T> r;
+  evaluate_all<T>(t, q, qd, qdd, u, w, &r, nullptr);
+  return r;
+}
+
+template <typename T>
+void RotorModel::calc(double t, const VectorT<T>& x, const VectorT<T>& u, const VectorT<T>& w,
+                      VectorT<T>* xdot, VectorT<T>* y) const {
+  const VectorT<T> q = x.head(nq_), qd = x.tail(nq_);
+  // R is linear in q'': M = R(e_i) - R(0) column by column, F = -R(0).
+  const VectorT<T> zero = VectorT<T>::Constant(nq_, x(0) * 0.0);  // full-size zero gradients
+  const VectorT<T> r0 = residual<T>(t, q, qd, zero, u, w);
+  Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic> M(nq_, nq_);
+  for (int i = 0; i < nq_; ++i) {
+    VectorT<T> ei = zero;
+    ei(i) = ei(i) + 1.0;
+    M.col(i) = residual<T>(t, q, qd, ei, u, w) - r0;
+  }
+  const VectorT<T> qdd = solve_small<T>(M, VectorT<T>(-r0));
+  if (xdot) {
+    xdot->resize(2 * nq_);
+    xdot->head(nq_) = qd;
+    xdot->tail(nq_) = qdd;
+  }
+  if (y) evaluate_all<T>(t, q, qd, qdd, u, w, nullptr, y);
+}
+
+SecondOrderModel RotorModel::second_order_linearization(double t, const Vector& q, const Vector& qd,
+                                                        const Vector& qdd, const Vector& u,
+                                                        const Vector& w) const {
+  const Eigen::Index n = nq_, nu = u.size(), nw = w.size(), nz = 3 * n + nu + nw;
+  auto seed = [nz](const Vector& v, Eigen::Index off) {
+    VectorT<AutoDiff> a(v.size());
+    for (Eigen::Index i = 0; i < v.size(); ++i) a(i) = AutoDiff(v(i), nz, off + i);
+    return a;
+  };
+  const VectorT<AutoDiff> R = residual<AutoDiff>(t, seed(q, 0), seed(qd, n), seed(qdd, 2 * n),
+                                                 seed(u, 3 * n), seed(w, 3 * n + nu));
+  Matrix J = Matrix::Zero(n, nz);
+  for (Eigen::Index i = 0; i < n; ++i)
+    if (R(i).derivatives().size() == nz) J.row(i) = R(i).derivatives().transpose();
+  SecondOrderModel m;
+  m.K = J.leftCols(n);
+  m.Cd = J.middleCols(n, n);
+  m.M = J.middleCols(2 * n, n);
+  m.F = -J.middleCols(3 * n, nu);
+  m.Fw = -J.rightCols(nw);
+  for (Eigen::Index i = 0; i < n; ++i) m.dofs.push_back(states_[static_cast<size_t>(i)]);
+  m.inputs = inputs_;
+  m.disturbances = disturbances_;
+  m.op = operating_point();
+  return m;
+}
+
+template void RotorModel::calc<double>(double, const VectorT<double>&, const VectorT<double>&,
+                                       const VectorT<double>&, VectorT<double>*, VectorT<double>*) const;
+template void RotorModel::calc<AutoDiff>(double, const VectorT<AutoDiff>&, const VectorT<AutoDiff>&,
+                                         const VectorT<AutoDiff>&, VectorT<AutoDiff>*,
+                                         VectorT<AutoDiff>*) const;
+template VectorT<double> RotorModel::residual<double>(double, const VectorT<double>&, const VectorT<double>&,
+                                                      const VectorT<double>&, const VectorT<double>&,
+                                                      const VectorT<double>&) const;
+
+}  // namespace ase

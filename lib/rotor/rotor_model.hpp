@@ -1,0 +1,131 @@
+#pragma once
+/// @file
+/// Rotor with N identical rigid blades on a hub: flap and lag hinges at an offset with springs
+/// and dampers (a hingeless rotor through equivalent springs), swashplate pitch, blade-element
+/// aerodynamics with uniform inflow, optional in-plane hub translations (ground resonance).
+///
+/// Conventions (docs/rotor.md):
+/// - Hub axes: x aft (downstream in forward flight), y to the advancing side, z up along the
+///   shaft. The rotor turns counter-clockwise seen from above; blade b (1-based) is at azimuth
+///   psi_b = Omega t + 2 pi (b - 1) / N, measured from the downstream (x) direction.
+/// - Flap beta positive up, lag zeta positive backward (against the rotation), pitch theta
+///   positive nose up: theta_b = theta0 + theta1c cos psi_b + theta1s sin psi_b + theta_tw r/R.
+/// - Inflow ratio lambda positive down through the disk; advance ratio mu = V cos(alpha) / (Omega R).
+/// - Gust inputs (m/s) are uniform over the disk, in hub axes: u_gust along x, v_gust along y,
+///   w_gust up (an up-gust reduces the inflow).
+/// - Gravity is not modelled.
+///
+/// Degrees of freedom q = [beta_1..beta_N, zeta_1..zeta_N (if lag), hub_x, hub_y (if hub)],
+/// states x = [q; q'], inputs u = [theta0, theta1c, theta1s], disturbances w = [u_gust, v_gust,
+/// w_gust]. The equations are written once as the inverse-dynamics residual
+/// R(t, q, q', q'', u, w) = M(q) q'' - F(t, q, q', u, w), on any scalar type, so AutoDiff gives
+/// exact first-order Jacobians and CAMRAD's second-order matrices A2 = dR/dq'', A1 = dR/dq',
+/// A0 = dR/dq.
+
+#include <string>
+
+#include "core/nonlinear_model.hpp"
+#include "core/second_order_model.hpp"
+
+namespace ase {
+
+/// Aerodynamic model of the blade sections.
+enum class BladeAero {
+  /// Classical small-inflow-angle form (Johnson, Helicopter Theory): lift per length
+  /// 1/2 rho c a (theta U_T^2 - U_P U_T), drag 1/2 rho c cd0 U_T^2, in-plane force
+  /// -(L U_P/U_T + D). Applied over the whole blade including reverse flow, as the classical
+  /// flap equation is.
+  linear,
+  /// Full inflow angle: phi = atan2(U_P, U_T), alpha = theta - phi wrapped to [-pi/2, pi/2]
+  /// (a reversed section lifts as a flat plate from its trailing edge), cl = a alpha, cd = cd0,
+  /// U^2 = U_T^2 + U_P^2.
+  nonlinear,
+};
+
+struct RotorParameters {
+  int num_blades = 3;
+  double radius = 5.0;             ///< R, m
+  double hinge_offset = 0.0;       ///< e, m from the shaft (flap and lag hinges coincide)
+  double blade_mass_per_length = 10.0;  ///< uniform from hinge to tip, kg/m
+  double flap_spring = 0.0;        ///< N m/rad
+  double flap_damper = 0.0;        ///< N m s/rad
+  bool lag = false;                ///< include the lag hinge
+  double lag_spring = 0.0;         ///< N m/rad
+  double lag_damper = 0.0;         ///< N m s/rad
+  // Aerodynamics
+  double air_density = 1.225;      ///< kg/m^3
+  double chord = 0.3;              ///< m
+  double lift_slope = 5.73;        ///< a, 1/rad
+  double profile_drag = 0.0;       ///< cd0
+  double twist = 0.0;              ///< theta_tw, rad (pitch at the tip minus at the shaft)
+  double tip_loss = 1.0;           ///< B: lift acts from the hinge to B R
+  BladeAero aero = BladeAero::linear;
+  int quadrature_points = 8;       ///< Gauss-Legendre points along the blade
+  // Operating condition
+  double rotor_speed = 30.0;       ///< Omega, rad/s
+  double advance_ratio = 0.0;      ///< mu
+  double inflow_ratio = 0.0;       ///< lambda (total, positive down through the disk)
+  double shaft_angle = 0.0;        ///< alpha_s, rad, positive tilted aft (momentum inflow only)
+  // Hub support (ground resonance): in-plane translations with springs and dampers
+  bool hub = false;
+  double hub_mass = 0.0;           ///< kg, effective in x and y
+  double hub_spring_x = 0.0, hub_spring_y = 0.0;  ///< N/m
+  double hub_damper_x = 0.0, hub_damper_y = 0.0;  ///< N s/m
+
+  /// Throws InputError naming the parameter (negative hinge offset, non-positive rotor speed,
+  /// radius, mass, fewer than 1 blade, ...).
+  void validate() const;
+  /// Lock number gamma = rho a c (R - e)^4 / I_b with I_b the flap inertia about the hinge.
+  double lock_number() const;
+  /// Flap inertia about the hinge, I_b = m (R - e)^3 / 3, kg m^2.
+  double flap_inertia() const;
+  /// Rotating flap frequency per rev nu_beta = sqrt(1 + 3 e / (2 (R - e)) + K_beta / (I_b Omega^2)).
+  double flap_frequency_per_rev() const;
+};
+
+class RotorModel : public AutoDiffModel<RotorModel> {
+ public:
+  explicit RotorModel(RotorParameters p);
+
+  const RotorParameters& parameters() const { return p_; }
+  int num_dofs() const { return nq_; }
+
+  const SignalList& states() const override { return states_; }
+  const SignalList& inputs() const override { return inputs_; }
+  const SignalList& disturbances() const override { return disturbances_; }
+  const SignalList& outputs() const override { return outputs_; }
+  double period() const override;
+  OperatingPoint operating_point() const override;
+
+  /// x' and y for any scalar (double or AutoDiff).
+  template <typename T>
+  void calc(double t, const VectorT<T>& x, const VectorT<T>& u, const VectorT<T>& w,
+            VectorT<T>* xdot, VectorT<T>* y) const;
+
+  /// Inverse-dynamics residual R = M(q) q'' - F(t, q, q', u, w).
+  template <typename T>
+  VectorT<T> residual(double t, const VectorT<T>& q, const VectorT<T>& qd, const VectorT<T>& qdd,
+                      const VectorT<T>& u, const VectorT<T>& w) const;
+
+  /// CAMRAD's second-order linearization A2 x'' + A1 x' + A0 x = B v about (t, q, q', q''):
+  /// M = dR/dq'', Cd = dR/dq', K = dR/dq, F = -dR/du, Fw = -dR/dw (exact, by AutoDiff).
+  SecondOrderModel second_order_linearization(double t, const Vector& q, const Vector& qd,
+                                              const Vector& qdd, const Vector& u,
+                                              const Vector& w) const;
+
+  /// Thrust coefficient normalization rho pi R^2 (Omega R)^2, N.
+  double thrust_normalization() const;
+
+ private:
+  template <typename T>
+  void evaluate_all(double t, const VectorT<T>& q, const VectorT<T>& qd, const VectorT<T>& qdd,
+                    const VectorT<T>& u, const VectorT<T>& w, VectorT<T>* residual,
+                    VectorT<T>* outputs) const;
+
+  RotorParameters p_;
+  int nq_ = 0;
+  SignalList states_, inputs_, disturbances_, outputs_;
+  std::vector<double> gauss_s_, gauss_w_;  // stations from the hinge and weights (aero span)
+};
+
+}  // namespace ase

@@ -1,0 +1,121 @@
+#include "rotor/rotor_model.hpp"
+
+#include <gtest/gtest.h>
+
+#include "core/error.hpp"
+#include "core/linearize.hpp"
+
+namespace ase {
+namespace {
+
+RotorParameters coupled_rotor() {
+  RotorParameters p;
+  p.num_blades = 4;
+  p.radius = 6.0;
+  p.hinge_offset = 0.3;
+  p.blade_mass_per_length = 12.0;
+  p.flap_spring = 2.0e4;
+  p.flap_damper = 50.0;
+  p.lag = true;
+  p.lag_spring = 1.0e4;
+  p.lag_damper = 3.0e3;
+  p.chord = 0.4;
+  p.profile_drag = 0.01;
+  p.twist = -0.14;
+  p.aero = BladeAero::nonlinear;
+  p.rotor_speed = 28.0;
+  p.advance_ratio = 0.25;
+  p.inflow_ratio = 0.04;
+  p.hub = true;
+  p.hub_mass = 800.0;
+  p.hub_spring_x = 1.0e6;
+  p.hub_spring_y = 1.5e6;
+  p.hub_damper_x = 2.0e4;
+  p.hub_damper_y = 2.0e4;
+  return p;
+}
+
+TEST(RotorModel, SignalsAreTaggedForMbc) {
+  RotorModel m(coupled_rotor());
+  ASSERT_EQ(m.num_dofs(), 10);
+  ASSERT_EQ(m.num_states(), 20);
+  EXPECT_EQ(m.states()[2].name, "beta_3");
+  EXPECT_EQ(m.states()[2].frame, Frame::rotating);
+  EXPECT_EQ(m.states()[2].blade, 3);
+  EXPECT_EQ(m.states()[2].kind, StateKind::displacement);
+  EXPECT_EQ(m.states()[5].name, "zeta_2");
+  EXPECT_EQ(m.states()[8].name, "hub_x");
+  EXPECT_EQ(m.states()[8].frame, Frame::fixed);
+  EXPECT_EQ(m.states()[12].name, "beta_3_dot");
+  EXPECT_EQ(m.states()[12].kind, StateKind::rate);
+  EXPECT_EQ(m.states()[12].derivative_order, 2);
+}
+
+// The issue asks that AD and finite-difference Jacobians agree to 1e-6 relative.
+TEST(RotorModel, AutoDiffAndFiniteDifferenceJacobiansAgree) {
+  RotorModel m(coupled_rotor());
+  Vector x(20);
+  for (int i = 0; i < 20; ++i) x(i) = 0.02 * std::sin(1.3 * i + 0.4);
+  Vector u(3);
+  u << 0.12, 0.02, -0.03;
+  Vector w(3);
+  w << 1.0, -0.5, 2.0;
+  const double t = 0.037;
+  Jacobians ad, fd;
+  ASSERT_TRUE(m.exact_jacobians(t, x, u, w, &ad));
+  fd = finite_difference_jacobians(m, t, x, u, w);
+  auto rel = [](const Matrix& a, const Matrix& b) { return (a - b).norm() / std::max(1.0, b.norm()); };
+  EXPECT_LT(rel(fd.A, ad.A), 1e-6);
+  EXPECT_LT(rel(fd.B, ad.B), 1e-6);
+  EXPECT_LT(rel(fd.G, ad.G), 1e-6);
+  EXPECT_LT(rel(fd.C, ad.C), 1e-6);
+  EXPECT_LT(rel(fd.D, ad.D), 1e-6);
+  EXPECT_LT(rel(fd.H, ad.H), 1e-6);
+}
+
+// CAMRAD's second-order matrices (A2, A1, A0) give the same first-order model as the direct
+// linearization when the point has zero acceleration terms consistent with the residual.
+TEST(RotorModel, SecondOrderLinearizationMatchesFirstOrder) {
+  RotorModel m(coupled_rotor());
+  const int n = m.num_dofs();
+  Vector q = Vector::Zero(n), qd = Vector::Zero(n);
+  for (int i = 0; i < n; ++i) {
+    q(i) = 0.01 * std::cos(0.7 * i);
+    qd(i) = 0.05 * std::sin(0.9 * i);
+  }
+  Vector u(3);
+  u << 0.1, 0.0, 0.01;
+  const Vector w = Vector::Zero(3);
+  Vector x(2 * n);
+  x << q, qd;
+  Vector xdot;
+  m.evaluate(0.01, x, u, w, &xdot, nullptr);
+  const Vector qdd = xdot.tail(n);
+  const SecondOrderModel so = m.second_order_linearization(0.01, q, qd, qdd, u, w);
+  // A2 dq'' + A1 dq' + A0 dq = F du: solve for dq'' and compare with the first-order Jacobian.
+  Jacobians J;
+  ASSERT_TRUE(m.exact_jacobians(0.01, x, u, w, &J));
+  const Matrix Minv = so.M.inverse();
+  const Matrix A21 = -Minv * so.K, A22 = -Minv * so.Cd;
+  EXPECT_LT((J.A.bottomLeftCorner(n, n) - A21).norm(), 1e-9 * std::max(1.0, A21.norm()));
+  EXPECT_LT((J.A.bottomRightCorner(n, n) - A22).norm(), 1e-9 * std::max(1.0, A22.norm()));
+  EXPECT_LT((J.B.bottomRows(n) - Minv * so.F).norm(), 1e-9 * std::max(1.0, J.B.norm()));
+  EXPECT_LT((J.G.bottomRows(n) - Minv * so.Fw).norm(), 1e-9 * std::max(1.0, J.G.norm()));
+}
+
+TEST(RotorModel, BadParametersAreNamed) {
+  RotorParameters p = coupled_rotor();
+  p.hinge_offset = -0.1;
+  try {
+    RotorModel m(p);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("hinge_offset = -0.1"), std::string::npos) << e.what();
+  }
+  p = coupled_rotor();
+  p.rotor_speed = -3;
+  EXPECT_THROW(RotorModel{p}, InputError);
+}
+
+}  // namespace
+}  // namespace ase
