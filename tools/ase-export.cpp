@@ -69,7 +69,7 @@ int main(int argc, char** argv) {
                             "--outputs 'ED*'");
   std::vector<std::string> inputs;
   std::string output, in_sel, out_sel, dist_sel;
-  bool quiet = false;
+  bool quiet = false, first_order = false;
   app.add_option("IN", inputs,
                  "model file(s); several OpenFAST .lin files at different azimuths form one "
                  "periodic model")
@@ -81,13 +81,18 @@ int main(int argc, char** argv) {
                  "this order; default all");
   app.add_option("--outputs", out_sel, "outputs to keep (names or patterns); default all");
   app.add_option("--disturbances", dist_sel, "disturbances to keep (names or patterns); default all");
+  app.add_flag("--state-space", first_order,
+               "write the first-order form x' = A x + B u + G w (converts a second-order model, "
+               "state order [q; q'])");
   app.add_flag("-q,--quiet", quiet, "no summary line");
   return ase::tool::run(app, argc, argv, [&] {
     std::vector<std::filesystem::path> paths(inputs.begin(), inputs.end());
     const ModelFormat& target = format_for(output, true);  // fail before reading large inputs
-    const AnyModel model = fit_to_format(
-        apply_selection(read_models(paths), inputs.front(), in_sel, out_sel, dist_sel), target,
-        inputs.front());
+    AnyModel model = read_models(paths);
+    if (first_order && std::holds_alternative<SecondOrderModel>(model))
+      model = as_state_space(model, inputs.front());
+    model = fit_to_format(apply_selection(model, inputs.front(), in_sel, out_sel, dist_sel), target,
+                          inputs.front());
     write_model(model, output);
     if (!quiet)
       std::cout << "ase-export: wrote " << output << " (" << target.name << "): " << summary(model)
