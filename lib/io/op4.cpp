@@ -1,5 +1,6 @@
 #include "io/op4.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -367,11 +368,19 @@ AnyModel read_op4_model(const fs::path& path) {
   };
   const Matrix A = find("A");
   bool have_a = false;
-  std::string names;
+  std::vector<std::pair<std::string, int>> counts;  // names in file order, repeats counted
   for (const auto& m : all) {
     have_a = have_a || m.name == "A";
-    names += (names.empty() ? "" : ", ") + m.name;
+    auto it = std::find_if(counts.begin(), counts.end(),
+                           [&](const auto& c) { return c.first == m.name; });
+    if (it == counts.end())
+      counts.emplace_back(m.name, 1);
+    else
+      ++it->second;
   }
+  std::string names;
+  for (const auto& [n, c] : counts)
+    names += (names.empty() ? "" : ", ") + n + (c > 1 ? " (" + std::to_string(c) + " times)" : "");
   if (!have_a)
     throw InputError(path.string() + ": no matrix named A (found " + names +
                      "); a state-space OP4 file holds A, B, C, D and optionally G, H");
