@@ -1,0 +1,67 @@
+#pragma once
+/// @file
+/// Trim of nonlinear models: equilibrium (time-invariant models) and periodic (the orbit
+/// x*(psi) over one revolution plus the controls that meet period-averaged targets).
+
+#include <string>
+#include <vector>
+
+#include "core/nonlinear_model.hpp"
+
+namespace ase {
+
+/// A trim target: the period average (or equilibrium value) of a named output.
+struct TrimTarget {
+  std::string output;
+  double value = 0.0;
+};
+
+struct TrimOptions {
+  int steps_per_rev = 360;      ///< RK4 steps over one period (shooting)
+  int max_iterations = 40;      ///< Newton iterations
+  double tolerance = 1e-9;      ///< on the scaled residual (relative to the target scale)
+  double fd_relative_step = 1e-6;  ///< Newton Jacobian of the shooting map by central differences
+  int azimuth_stations = 36;    ///< orbit samples returned (psi_k = 2 pi k / N)
+};
+
+/// One entry of the convergence history.
+struct TrimIteration {
+  int iteration = 0;
+  double periodicity_residual = 0.0;  ///< |x(T) - x(0)|, or |f| at an equilibrium
+  double target_residual = 0.0;       ///< max over targets of |average - value| / scale
+};
+
+struct TrimResult {
+  bool converged = false;
+  std::string message;                 ///< why not, naming the target that is off and by how much
+  Vector x0;                           ///< state at psi = 0 (or the equilibrium)
+  Vector u;                            ///< controls with the trim variables set
+  std::vector<Vector> orbit;           ///< states at the azimuth stations (periodic trim)
+  std::vector<std::string> variables;  ///< trim variable names (inputs)
+  std::vector<TrimTarget> targets;     ///< requested targets
+  std::vector<double> achieved;        ///< achieved average of each target output
+  std::vector<TrimIteration> history;
+};
+
+/// Periodic trim by shooting: unknowns x(0) and the named trim inputs; equations
+/// x(T) - x(0) = 0 and period averages of the target outputs equal their values. Newton's method
+/// on the shooting map with a central-difference Jacobian (columns are independent periods,
+/// run on the machine's cores). A trim that cannot be met returns converged = false with a
+/// message naming the worst target; bad names throw SignalError.
+TrimResult trim_periodic(const NonlinearModel& model, const Vector& u0, const Vector& w,
+                         const std::vector<std::string>& variables,
+                         const std::vector<TrimTarget>& targets, const TrimOptions& options = {},
+                         const Vector& x_guess = Vector());
+
+/// Equilibrium trim of a time-invariant model: f(x, u) = 0 and outputs at their targets,
+/// Newton with the model's (exact when available) Jacobians.
+TrimResult trim_equilibrium(const NonlinearModel& model, const Vector& u0, const Vector& w,
+                            const std::vector<std::string>& variables,
+                            const std::vector<TrimTarget>& targets, const TrimOptions& options = {},
+                            const Vector& x_guess = Vector());
+
+/// Fourier coefficients of a periodic sample sequence v_k at psi_k = 2 pi k / N:
+/// result(0) = mean, then (cos, sin) pairs of harmonics 1..n.
+Vector harmonics(const std::vector<double>& samples, int n);
+
+}  // namespace ase
