@@ -1,0 +1,62 @@
+#pragma once
+/// @file
+/// Campbell tables: frequencies and damping of the modes of a rotor across operating points
+/// (rotor or wind speeds), by MBC + averaging and optionally by Floquet analysis of the MBC
+/// model, with modes tracked from point to point by the modal assurance criterion
+///   MAC(a, b) = |a^H b|^2 / ((a^H a) (b^H b))
+/// of the MBC eigenvectors and labelled by their dominant DOFs (mode_table.hpp).
+///
+/// Tracking: the modes of the first point open one track each; at every next point the pairs
+/// (track, mode) are assigned greedily by decreasing MAC against the track's last shape. A
+/// pair with MAC >= min_mac is accepted; it is flagged low_confidence when its MAC is below
+/// mac_threshold or when another mode of the point matches the track within 0.1 of it. Modes
+/// left over open new tracks. Floquet rows join the track of the averaged mode of the same
+/// point that their periodic shape at psi = 0 matches best.
+
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "core/periodic_state_space.hpp"
+#include "periodic/floquet.hpp"
+
+namespace ase {
+
+struct CampbellPoint {
+  double value = 0.0;  ///< the operating parameter (rotor speed, wind speed, ...)
+  std::variant<StateSpace, PeriodicStateSpace> model;
+  std::string source;  ///< for messages (first file of the point)
+};
+
+struct CampbellOptions {
+  int num_blades = 0;           ///< 0: from the blade tags
+  double mac_threshold = 0.7;   ///< below: low confidence
+  double min_mac = 0.3;         ///< below: a new track
+  bool floquet = false;         ///< add Floquet rows (periodic points with even azimuths)
+  FloquetOptions floquet_options;
+};
+
+struct CampbellRow {
+  int track = 0;  ///< 1-based
+  int point = 0;  ///< 0-based index of the operating point
+  double value = 0.0;
+  std::string method;  ///< "mbc-average", "mbc-eigen" (time-invariant point), "floquet-mbc"
+  double freq_hz = 0.0, damping = 0.0;
+  std::complex<double> eigenvalue;
+  double mac = 1.0;  ///< against the track's previous shape (1 at the track's first point)
+  bool low_confidence = false;
+  std::string dominant_dofs;
+};
+
+/// Throws InputError (naming the point's source) when the points have different states.
+std::vector<CampbellRow> campbell(const std::vector<CampbellPoint>& points, const CampbellOptions& options = {});
+
+/// MAC of two complex vectors (0 when either is zero).
+double mac(const ComplexVector& a, const ComplexVector& b);
+
+/// CSV with columns track, <parameter>, method, freq_hz, damping, mac, low_confidence,
+/// dominant_dofs, real, imag; JSON: an array of objects with the same keys.
+std::string campbell_csv(const std::vector<CampbellRow>& rows, const std::string& parameter);
+std::string campbell_json(const std::vector<CampbellRow>& rows, const std::string& parameter);
+
+}  // namespace ase

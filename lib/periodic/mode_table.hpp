@@ -1,0 +1,48 @@
+#pragma once
+/// @file
+/// Mode tables of periodic-system analyses: one row per mode (complex pairs once, with the
+/// eigenvalue of positive imaginary part), with frequency, damping, the method that found it
+/// and its dominant degrees of freedom.
+///
+/// dominant_dofs: the states whose share |v_i|^2 / sum_j |v_j|^2 of the mode shape is largest
+/// (rate states of second-order DOFs are left out; their share follows the displacement), as
+/// "name 62%; name 20%". MBC cyclic cos/sin states of one set are combined into one entry
+/// named "<base>, cyclic[ k] progressive" or "regressive": for the mode e^{lambda t} v with
+/// Im(lambda) > 0 the pair whirls forward (with the rotor) when Im(v_sin conj(v_cos)) < 0.
+
+#include <complex>
+#include <string>
+#include <vector>
+
+#include "core/state_space.hpp"
+#include "periodic/floquet.hpp"
+
+namespace ase {
+
+struct ModeRow {
+  int mode = 0;  ///< 1-based, in order of increasing frequency
+  std::complex<double> eigenvalue;  ///< 1/s (Floquet: resolved exponent)
+  double freq_hz = 0.0;             ///< |lambda| / (2 pi)
+  double damping = 0.0;             ///< -Re(lambda) / |lambda|
+  std::string method;               ///< "eigen", "mbc-average", "floquet", ...
+  std::string dominant_dofs;
+  ComplexVector shape;              ///< eigenvector (Floquet: periodic shape at psi = 0)
+};
+
+/// Shares of the dominant DOFs of a shape, formatted as documented above (at most `count`
+/// entries, entries below 5 % dropped).
+std::string dominant_dofs(const ComplexVector& shape, const SignalList& states, int count = 3);
+
+/// Eigen-analysis of a time-invariant model.
+std::vector<ModeRow> eigen_modes(const StateSpace& model, const std::string& method);
+
+/// Rows of a Floquet result; `states` names the coordinates of the analysed model.
+std::vector<ModeRow> floquet_modes(const FloquetResult& result, const SignalList& states,
+                                   const std::string& method);
+
+/// Mode table as CSV (columns mode, freq_hz, damping, method, dominant_dofs, real, imag) or
+/// JSON (an array of objects with the same keys); numbers in shortest round-trip form.
+std::string mode_table_csv(const std::vector<ModeRow>& rows);
+std::string mode_table_json(const std::vector<ModeRow>& rows);
+
+}  // namespace ase
