@@ -128,12 +128,16 @@ json continuous_json(const GustResult& r, const GustPlant& plant, const std::str
   json outs = json::array();
   for (std::size_t i = 0; i < r.primary().outputs.size(); ++i) {
     const auto& p = r.primary().outputs[i];
-    json o{{"name", p.name}, {"unit", p.unit}, {"rms", jnum(p.rms)}, {"abar", jnum(p.abar)},
-           {"n0", jnum(p.n0)}, {"rate_rms", jnum(p.rate_rms)}, {"method", r.primary().method}};
+    json o{{"name", p.name},
+           {"unit", p.unit},
+           {"rms", jnum(p.rms)},
+           {"abar", jnum(p.abar)},
+           {"n0", jnum(p.n0)},
+           {"rate_rms", jnum(p.rate_rms)},
+           {"method", r.primary().method}};
     if (r.lyapunov) o["rms_lyapunov"] = jnum(r.lyapunov->outputs[i].rms);
     if (r.frequency) o["rms_frequency"] = jnum(r.frequency->outputs[i].rms);
-    if (!r.rms_relative_difference.empty())
-      o["rms_rel_diff"] = jnum(r.rms_relative_difference[i]);
+    if (!r.rms_relative_difference.empty()) o["rms_rel_diff"] = jnum(r.rms_relative_difference[i]);
     outs.push_back(o);
   }
   json names = json::array();
@@ -153,10 +157,11 @@ json continuous_json(const GustResult& r, const GustPlant& plant, const std::str
            {"velocity", r.turbulence.velocity},
            {"gust_input", plant.gust_input},
            {"states", plant.num_states()},
-           {"filter", {{"description", r.filter->description},
-                       {"order", r.filter->poles.size()},
-                       {"variance_ratio", r.filter->variance_ratio},
-                       {"max_log_error", r.filter->max_log_error}}},
+           {"filter",
+            {{"description", r.filter->description},
+             {"order", r.filter->poles.size()},
+             {"variance_ratio", r.filter->variance_ratio},
+             {"max_log_error", r.filter->max_log_error}}},
            {"outputs", outs},
            {"output_names", names},
            {"covariance", matrix_json(r.primary().covariance)},
@@ -171,13 +176,13 @@ void continuous_table(const GustResult& r, const GustPlant& plant, const std::st
                       std::ostream& out) {
   const auto& t = r.turbulence;
   out << source << ": " << to_string(t.kind) << " turbulence, L = " << num(t.scale_length)
-      << " m, sigma = " << num(t.sigma) << " m/s, V = " << num(t.velocity)
-      << " m/s, gust input '" << plant.gust_input << "', " << plant.num_states() << " states\n";
+      << " m, sigma = " << num(t.sigma) << " m/s, V = " << num(t.velocity) << " m/s, gust input '"
+      << plant.gust_input << "', " << plant.num_states() << " states\n";
   out << "Lyapunov filter: " << r.filter->description << " (variance ratio "
       << num(r.filter->variance_ratio) << ")\n";
   char line[256];
-  std::snprintf(line, sizeof line, "%-20s %-8s %13s %13s %11s %10s %13s %13s %9s\n", "output", "unit",
-                "rms", "abar", "n0_hz", "method", "rms_lyap", "rms_freq", "rel_diff");
+  std::snprintf(line, sizeof line, "%-20s %-8s %13s %13s %11s %10s %13s %13s %9s\n", "output",
+                "unit", "rms", "abar", "n0_hz", "method", "rms_lyap", "rms_freq", "rel_diff");
   out << line;
   for (std::size_t i = 0; i < r.primary().outputs.size(); ++i) {
     const auto& p = r.primary().outputs[i];
@@ -196,7 +201,8 @@ void continuous_table(const GustResult& r, const GustPlant& plant, const std::st
   if (c.rows() > 1) {
     out << "correlation:\n";
     for (Eigen::Index i = 0; i < c.rows(); ++i) {
-      std::snprintf(line, sizeof line, "%-20s", plant.output_names[static_cast<std::size_t>(i)].c_str());
+      std::snprintf(line, sizeof line, "%-20s",
+                    plant.output_names[static_cast<std::size_t>(i)].c_str());
       out << line;
       for (Eigen::Index j = 0; j < c.cols(); ++j) {
         std::snprintf(line, sizeof line, " %8.4f", c(i, j));
@@ -239,7 +245,8 @@ void run_continuous(const Settings& s) {
       out << continuous_json(r, plant, s.plant).dump(1) << "\n";
     } else if (format == "csv") {
       out << kContinuousColumns << "\n";
-      for (std::size_t i = 0; i < r.primary().outputs.size(); ++i) out << continuous_row(r, i) << "\n";
+      for (std::size_t i = 0; i < r.primary().outputs.size(); ++i)
+        out << continuous_row(r, i) << "\n";
     } else {
       continuous_table(r, plant, s.plant, out);
     }
@@ -253,7 +260,8 @@ void run_continuous(const Settings& s) {
       for (const auto& n : plant.output_names) out << ',' << csv_field("psd_" + n);
       out << '\n';
       for (std::size_t k = 0; k < psd.omega.size(); ++k) {
-        out << num(psd.omega[k]) << ',' << num(psd.omega[k] / (2 * M_PI)) << ',' << num(psd.gust[k]);
+        out << num(psd.omega[k]) << ',' << num(psd.omega[k] / (2 * M_PI)) << ','
+            << num(psd.gust[k]);
         for (Eigen::Index j = 0; j < psd.outputs.cols(); ++j)
           out << ',' << num(psd.outputs(static_cast<Eigen::Index>(k), j));
         out << '\n';
@@ -274,7 +282,8 @@ std::vector<double> parse_gradients(const std::string& text) {
   while (std::getline(ss, item, ',')) {
     double v = 0;
     if (!parse_double(item, v))
-      throw InputError("--gradients: '" + item + "' is not a number (expected H values in m, "
+      throw InputError("--gradients: '" + item +
+                       "' is not a number (expected H values in m, "
                        "comma-separated, or START:STEP:STOP)");
     h.push_back(v);
   }
@@ -301,22 +310,33 @@ void run_discrete(const Settings& s) {
     if (format == "json") {
       json peaks = json::array();
       for (const auto& p : r.peaks)
-        peaks.push_back({{"name", p.name}, {"unit", p.unit}, {"peak", p.peak},
-                         {"critical_H", p.critical_H}, {"time", p.time}});
+        peaks.push_back({{"name", p.name},
+                         {"unit", p.unit},
+                         {"peak", p.peak},
+                         {"critical_H", p.critical_H},
+                         {"time", p.time}});
       json cases = json::array();
       for (const auto& c : r.cases) {
         json per = json::array();
         for (int j = 0; j < ny; ++j) {
           const auto jj = static_cast<std::size_t>(j);
-          per.push_back({{"name", plant.output_names[jj]}, {"max", c.peak_max[jj]},
-                         {"time_of_max", c.time_of_max[jj]}, {"min", c.peak_min[jj]},
+          per.push_back({{"name", plant.output_names[jj]},
+                         {"max", c.peak_max[jj]},
+                         {"time_of_max", c.time_of_max[jj]},
+                         {"min", c.peak_min[jj]},
                          {"time_of_min", c.time_of_min[jj]}});
         }
         cases.push_back({{"H", c.H}, {"u_ds", c.u_ds}, {"duration", c.duration}, {"outputs", per}});
       }
-      out << json{{"model", s.plant}, {"velocity", o.velocity}, {"u_ref", o.u_ref},
-                  {"f_g", o.f_g}, {"density_ratio", o.density_ratio}, {"h_ref", o.h_ref},
-                  {"gust_input", plant.gust_input}, {"peaks", peaks}, {"cases", cases}}
+      out << json{{"model", s.plant},
+                  {"velocity", o.velocity},
+                  {"u_ref", o.u_ref},
+                  {"f_g", o.f_g},
+                  {"density_ratio", o.density_ratio},
+                  {"h_ref", o.h_ref},
+                  {"gust_input", plant.gust_input},
+                  {"peaks", peaks},
+                  {"cases", cases}}
                  .dump(1)
           << "\n";
     } else if (format == "csv") {
@@ -324,15 +344,15 @@ void run_discrete(const Settings& s) {
       for (int j = 0; j < ny; ++j) {
         const auto jj = static_cast<std::size_t>(j);
         for (const auto& c : r.cases)
-          out << csv_field(plant.output_names[jj]) << ',' << csv_field(plant.output_units[jj]) << ','
-              << num(c.H) << ',' << num(c.u_ds) << ',' << num(c.peak_max[jj]) << ','
+          out << csv_field(plant.output_names[jj]) << ',' << csv_field(plant.output_units[jj])
+              << ',' << num(c.H) << ',' << num(c.u_ds) << ',' << num(c.peak_max[jj]) << ','
               << num(c.time_of_max[jj]) << ',' << num(c.peak_min[jj]) << ','
               << num(c.time_of_min[jj]) << ',' << (c.H == r.peaks[jj].critical_H ? 1 : 0) << '\n';
       }
     } else {
       out << s.plant << ": 1-cos gusts, V = " << num(o.velocity) << " m/s, U_ref = " << num(o.u_ref)
-          << " m/s EAS, F_g = " << num(o.f_g) << ", density ratio " << num(o.density_ratio)
-          << ", " << r.cases.size() << " gradient lengths\n";
+          << " m/s EAS, F_g = " << num(o.f_g) << ", density ratio " << num(o.density_ratio) << ", "
+          << r.cases.size() << " gradient lengths\n";
       char line[200];
       std::snprintf(line, sizeof line, "%-20s %-8s %14s %12s %10s\n", "output", "unit", "peak",
                     "critical_H_m", "time_s");
@@ -352,7 +372,8 @@ void run_discrete(const Settings& s) {
       for (const auto& c : r.cases)
         for (std::size_t k = 0; k < c.time.size(); ++k) {
           out << num(c.H) << ',' << num(c.time[k]) << ',' << num(c.gust[k]);
-          for (int j = 0; j < ny; ++j) out << ',' << num(c.outputs(static_cast<Eigen::Index>(k), j));
+          for (int j = 0; j < ny; ++j)
+            out << ',' << num(c.outputs(static_cast<Eigen::Index>(k), j));
           out << '\n';
         }
     });
@@ -393,8 +414,9 @@ std::vector<double> number_list(const YamlTree& y, const json& node, const std::
   for (std::size_t i = 0; i < texts.size(); ++i) {
     double v = 0;
     if (!parse_double(texts[i], v) || !(v > 0))
-      throw InputError(file + ": " + y.locate(node.is_array() ? ptr + "/" + std::to_string(i) : ptr) +
-                       ": " + ptr + ": '" + texts[i] + "' is not a positive number");
+      throw InputError(file + ": " +
+                       y.locate(node.is_array() ? ptr + "/" + std::to_string(i) : ptr) + ": " +
+                       ptr + ": '" + texts[i] + "' is not a positive number");
     out.push_back(v);
   }
   return out;
@@ -411,15 +433,24 @@ void run_study(Settings s) {
   st.sigmas = {s.sigma};
   for (const auto& [key, node] : y.tree.items()) {
     const std::string p = "/" + key;
-    if (key == "plants" || key == "plant") st.plants = text_list(y, node, p, fname);
-    else if (key == "spectra" || key == "spectrum") st.spectra = text_list(y, node, p, fname);
-    else if (key == "scale_lengths" || key == "scale_length") st.scale_lengths = number_list(y, node, p, fname);
-    else if (key == "sigmas" || key == "sigma") st.sigmas = number_list(y, node, p, fname);
-    else if (key == "velocities" || key == "velocity") st.velocities = number_list(y, node, p, fname);
-    else if (key == "outputs") s.outputs = text_list(y, node, p, fname).front();
-    else if (key == "gust_input") s.gust_input = text_list(y, node, p, fname).front();
-    else if (key == "exclude_states") s.exclude_states = text_list(y, node, p, fname).front();
-    else if (key == "method") s.method = text_list(y, node, p, fname).front();
+    if (key == "plants" || key == "plant")
+      st.plants = text_list(y, node, p, fname);
+    else if (key == "spectra" || key == "spectrum")
+      st.spectra = text_list(y, node, p, fname);
+    else if (key == "scale_lengths" || key == "scale_length")
+      st.scale_lengths = number_list(y, node, p, fname);
+    else if (key == "sigmas" || key == "sigma")
+      st.sigmas = number_list(y, node, p, fname);
+    else if (key == "velocities" || key == "velocity")
+      st.velocities = number_list(y, node, p, fname);
+    else if (key == "outputs")
+      s.outputs = text_list(y, node, p, fname).front();
+    else if (key == "gust_input")
+      s.gust_input = text_list(y, node, p, fname).front();
+    else if (key == "exclude_states")
+      s.exclude_states = text_list(y, node, p, fname).front();
+    else if (key == "method")
+      s.method = text_list(y, node, p, fname).front();
     else if (key == "vk_order") {
       const double v = number_list(y, node, p, fname).front();
       s.vk_order = static_cast<int>(v);
@@ -459,7 +490,8 @@ void run_study(Settings s) {
         }
   const bool show = tool::progress_enabled(s.quiet);
   auto outcomes = run_gust_study(plants, cases, gust_options(s), s.jobs, [&](int d, int n) {
-    if (show) std::cerr << "\rase-gust: case " << d << "/" << n << (d == n ? "\n" : "") << std::flush;
+    if (show)
+      std::cerr << "\rase-gust: case " << d << "/" << n << (d == n ? "\n" : "") << std::flush;
   });
   int failed = 0;
   for (const auto& o : outcomes) failed += o.result ? 0 : 1;
@@ -469,9 +501,11 @@ void run_study(Settings s) {
       json rows = json::array();
       for (std::size_t k = 0; k < cases.size(); ++k) {
         const auto& c = cases[k];
-        json base{{"case", k + 1}, {"plant", st.plants[static_cast<std::size_t>(c.plant)]},
+        json base{{"case", k + 1},
+                  {"plant", st.plants[static_cast<std::size_t>(c.plant)]},
                   {"spectrum", std::string(to_string(c.turbulence.kind))},
-                  {"scale_length", c.turbulence.scale_length}, {"sigma", c.turbulence.sigma},
+                  {"scale_length", c.turbulence.scale_length},
+                  {"sigma", c.turbulence.sigma},
                   {"velocity", c.turbulence.velocity}};
         if (!outcomes[k].result) {
           base["error"] = outcomes[k].error;
@@ -488,11 +522,13 @@ void run_study(Settings s) {
           row["abar"] = jnum(p.abar);
           row["n0"] = jnum(p.n0);
           row["method"] = r.primary().method;
-          if (!r.rms_relative_difference.empty()) row["rms_rel_diff"] = jnum(r.rms_relative_difference[i]);
+          if (!r.rms_relative_difference.empty())
+            row["rms_rel_diff"] = jnum(r.rms_relative_difference[i]);
           rows.push_back(row);
         }
       }
-      out << json{{"study", fname}, {"cases", cases.size()}, {"failed", failed}, {"rows", rows}}.dump(1)
+      out << json{{"study", fname}, {"cases", cases.size()}, {"failed", failed}, {"rows", rows}}
+                 .dump(1)
           << "\n";
     } else {
       out << "case,plant,spectrum,scale_length,sigma,velocity," << kContinuousColumns << ",error\n";
@@ -523,28 +559,37 @@ int main(int argc, char** argv) {
   CLI::App app{
       "Response of a linear plant to atmospheric turbulence (docs/gust.md).\n"
       "Continuous (default): RMS, A-bar = rms/sigma, N0 (Rice, Hz), covariance and correlation of\n"
-      "the outputs, by an exact Lyapunov solution of the plant with the gust shaping filter and by\n"
+      "the outputs, by an exact Lyapunov solution of the plant with the gust shaping filter and "
+      "by\n"
       "adaptive frequency-domain integration with the true spectrum; both are compared.\n"
-      "  CSV columns: output,unit,rms,abar,n0,rate_rms,method,rms_lyapunov,rms_frequency,rms_rel_diff\n"
-      "--discrete: CS/FAR 25.341 1-cos gusts over gradient lengths H, U_ds = U_ref F_g (H/107)^(1/6);\n"
+      "  CSV columns: "
+      "output,unit,rms,abar,n0,rate_rms,method,rms_lyapunov,rms_frequency,rms_rel_diff\n"
+      "--discrete: CS/FAR 25.341 1-cos gusts over gradient lengths H, U_ds = U_ref F_g "
+      "(H/107)^(1/6);\n"
       "  CSV columns: output,unit,H_m,u_ds,peak_max,time_of_max,peak_min,time_of_min,critical\n"
-      "--study FILE.yaml: a grid of cases run in parallel, one tidy table (case parameters as columns).\n"};
+      "--study FILE.yaml: a grid of cases run in parallel, one tidy table (case parameters as "
+      "columns).\n"};
   app.name("ase-gust");
-  tool::setup_app(app, "ase-gust plant.yaml --spectrum vonkarman --scale-length 762 --sigma 1 "
-                       "--velocity 200 --outputs 'root_*' --format json");
+  tool::setup_app(app,
+                  "ase-gust plant.yaml --spectrum vonkarman --scale-length 762 --sigma 1 "
+                  "--velocity 200 --outputs 'root_*' --format json");
   Settings s;
   app.add_option("PLANT", s.plant, "state-space model file (any readable format)");
   app.add_option("--spectrum", s.spectrum, "dryden or vonkarman (default vonkarman)")
       ->check(CLI::IsMember({"dryden", "vonkarman", "von-karman", "von_karman"}));
-  app.add_option("--scale-length", s.scale_length, "turbulence scale length L, m (default 762 = 2500 ft)");
+  app.add_option("--scale-length", s.scale_length,
+                 "turbulence scale length L, m (default 762 = 2500 ft)");
   app.add_option("--sigma", s.sigma, "RMS gust velocity, m/s (default 1: results are then A-bar)");
-  app.add_option("--velocity", s.velocity, "true airspeed V, m/s (default: the model's operating point V)");
+  app.add_option("--velocity", s.velocity,
+                 "true airspeed V, m/s (default: the model's operating point V)");
   app.add_option("--outputs", s.outputs, "outputs: comma-separated names or globs (default all)");
   app.add_option("--gust-input", s.gust_input,
-                 "disturbance or control input carrying the gust velocity (m/s); default: the only disturbance");
+                 "disturbance or control input carrying the gust velocity (m/s); default: the only "
+                 "disturbance");
   app.add_option("--exclude-states", s.exclude_states,
                  "states to remove (names or globs), e.g. rigid-body modes");
-  app.add_option("--vk-order", s.vk_order, "order of the rational von Karman fit of the Lyapunov path (1..12, default 6)")
+  app.add_option("--vk-order", s.vk_order,
+                 "order of the rational von Karman fit of the Lyapunov path (1..12, default 6)")
       ->check(CLI::Range(1, 12));
   app.add_option("--method", s.method, "lyapunov, frequency or both (default both)")
       ->check(CLI::IsMember({"lyapunov", "frequency", "both"}));
@@ -552,20 +597,28 @@ int main(int argc, char** argv) {
   app.add_option("--psd", s.psd_file, "write output PSDs (one-sided, per rad/s) to this CSV");
   app.add_option("--psd-points", s.psd_points, "points of the log-spaced PSD grid (default 400)")
       ->check(CLI::Range(2, 1000000));
-  app.add_option("--covariance", s.covariance_file, "write the covariance and correlation matrices to this CSV");
+  app.add_option("--covariance", s.covariance_file,
+                 "write the covariance and correlation matrices to this CSV");
   app.add_flag("--discrete", s.discrete, "1-cos discrete gusts instead of continuous turbulence");
-  app.add_option("--gradients", s.gradients, "gradient lengths H, m: comma list or START:STEP:STOP (default 12 values 9..107)");
-  app.add_option("--u-ref", s.u_ref, "reference gust velocity U_ref, m/s EAS (default from --altitude per CS-25.341(a)(5))");
+  app.add_option("--gradients", s.gradients,
+                 "gradient lengths H, m: comma list or START:STEP:STOP (default 12 values 9..107)");
+  app.add_option(
+      "--u-ref", s.u_ref,
+      "reference gust velocity U_ref, m/s EAS (default from --altitude per CS-25.341(a)(5))");
   app.add_option("--altitude", s.altitude, "altitude for the default U_ref, m (default 0)");
   app.add_flag("--at-vd", s.at_vd, "halve U_ref (design dive speed V_D, CS-25.341(a)(5)(ii))");
   app.add_option("--fg", s.f_g, "flight profile alleviation factor F_g (default 1)");
-  app.add_option("--density-ratio", s.density_ratio, "rho/rho0 to turn U_ds EAS into TAS (default 1)");
+  app.add_option("--density-ratio", s.density_ratio,
+                 "rho/rho0 to turn U_ds EAS into TAS (default 1)");
   app.add_option("--dt", s.dt, "time step, s (default automatic)");
   app.add_option("--t-end", s.t_end, "end time, s (default 2H/V + 3 periods of the slowest mode)");
-  app.add_option("--histories", s.histories_file, "write the time histories of every H to this CSV");
+  app.add_option("--histories", s.histories_file,
+                 "write the time histories of every H to this CSV");
   app.add_option("--study", s.study, "run the study file (YAML) instead of one PLANT");
-  app.add_option("--jobs", s.jobs, "worker threads for --study (default: all cores)")->check(CLI::Range(0, 1024));
-  app.add_option("--format", s.format, "table, csv or json (default from the -o extension, else table)")
+  app.add_option("--jobs", s.jobs, "worker threads for --study (default: all cores)")
+      ->check(CLI::Range(0, 1024));
+  app.add_option("--format", s.format,
+                 "table, csv or json (default from the -o extension, else table)")
       ->check(CLI::IsMember({"table", "csv", "json"}));
   app.add_option("-o,--output", s.output, "write the result to this file instead of stdout");
   app.add_flag("--quiet", s.quiet, "no progress or warnings on stderr");

@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 #include <limits>
 #include <numbers>
+#include <sstream>
 
 #include "analysis/eigen_decomposition.hpp"
 #include "analysis/time_response.hpp"
@@ -43,15 +43,15 @@ std::vector<double> default_gradients() {
 DiscreteGustResult discrete_gust_response(const GustPlant& plant,
                                           const DiscreteGustOptions& options) {
   if (!(options.velocity > 0))
-    throw InputError("velocity: missing or not positive (found " +
-                     fmt(options.velocity) +
+    throw InputError("velocity: missing or not positive (found " + fmt(options.velocity) +
                      "); a discrete gust of gradient H lasts 2H/V and needs the true airspeed V");
   require_positive(options.velocity, "velocity");
   require_positive(options.u_ref, "U_ref");
   require_positive(options.f_g, "F_g");
   require_positive(options.density_ratio, "density ratio");
   require_positive(options.h_ref, "H_ref");
-  const std::vector<double> Hs = options.gradients.empty() ? default_gradients() : options.gradients;
+  const std::vector<double> Hs =
+      options.gradients.empty() ? default_gradients() : options.gradients;
   for (double H : Hs) require_positive(H, "gradient length H");
 
   double w_max = 0, w_min = std::numeric_limits<double>::infinity();
@@ -108,7 +108,8 @@ DiscreteGustResult discrete_gust_response(const GustPlant& plant,
     if (options.keep_histories) {
       c.time = r.time;
       c.gust.resize(r.time.size());
-      for (std::size_t k = 0; k < r.time.size(); ++k) c.gust[k] = r.input(static_cast<Eigen::Index>(k), 0);
+      for (std::size_t k = 0; k < r.time.size(); ++k)
+        c.gust[k] = r.input(static_cast<Eigen::Index>(k), 0);
       c.outputs = r.outputs;
     }
     result.cases.push_back(std::move(c));

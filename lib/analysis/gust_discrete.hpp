@@ -36,13 +36,13 @@ struct DiscreteGustOptions {
 
 /// One gradient length.
 struct DiscreteGustCase {
-  double H = 0;        ///< m
-  double u_ds = 0;     ///< design gust velocity (TAS), m/s
-  double duration = 0; ///< 2 H / V, s
-  std::vector<double> time;        ///< s (when keep_histories)
-  std::vector<double> gust;        ///< gust velocity at each time, m/s
-  Matrix outputs;                  ///< time x ny (when keep_histories)
-  std::vector<double> peak_max, peak_min;   ///< per output: max and min over time
+  double H = 0;                            ///< m
+  double u_ds = 0;                         ///< design gust velocity (TAS), m/s
+  double duration = 0;                     ///< 2 H / V, s
+  std::vector<double> time;                ///< s (when keep_histories)
+  std::vector<double> gust;                ///< gust velocity at each time, m/s
+  Matrix outputs;                          ///< time x ny (when keep_histories)
+  std::vector<double> peak_max, peak_min;  ///< per output: max and min over time
   std::vector<double> time_of_max, time_of_min;
 };
 

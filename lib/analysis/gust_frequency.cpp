@@ -82,16 +82,19 @@ double spectrum_value(const Turbulence& t, const RationalShape* rational, double
 }
 
 // Gauss-Kronrod 7/15 nodes and weights on [-1, 1] (QUADPACK QK15).
-constexpr std::array<double, 8> kXgk = {0.991455371120812639206854697526329, 0.949107912342758524526189684047851,
-                                        0.864864423359769072789712788640926, 0.741531185599394439863864773280788,
-                                        0.586087235467691130294144845693013, 0.405845151377397166906606412076961,
-                                        0.207784955007898467600689403773245, 0.0};
-constexpr std::array<double, 8> kWgk = {0.022935322010529224963732008058970, 0.063092092629978553290700663189204,
-                                        0.104790010322250183839876322541518, 0.140653259715525918745189590510238,
-                                        0.169004726639267902826583426598550, 0.190350578064785409913256402421014,
-                                        0.204432940075298892414161999234649, 0.209482141084727828012999174891714};
-constexpr std::array<double, 4> kWg = {0.129484966168869693270611432679082, 0.279705391489276667901467771423780,
-                                       0.381830050505118944950369775488975, 0.417959183673469387755102040816327};
+constexpr std::array<double, 8> kXgk = {
+    0.991455371120812639206854697526329, 0.949107912342758524526189684047851,
+    0.864864423359769072789712788640926, 0.741531185599394439863864773280788,
+    0.586087235467691130294144845693013, 0.405845151377397166906606412076961,
+    0.207784955007898467600689403773245, 0.0};
+constexpr std::array<double, 8> kWgk = {
+    0.022935322010529224963732008058970, 0.063092092629978553290700663189204,
+    0.104790010322250183839876322541518, 0.140653259715525918745189590510238,
+    0.169004726639267902826583426598550, 0.190350578064785409913256402421014,
+    0.204432940075298892414161999234649, 0.209482141084727828012999174891714};
+constexpr std::array<double, 4> kWg = {
+    0.129484966168869693270611432679082, 0.279705391489276667901467771423780,
+    0.381830050505118944950369775488975, 0.417959183673469387755102040816327};
 
 struct Piece {
   double a = 0, b = 0;  // in the integration variable (omega, or t for the tail)
@@ -158,13 +161,16 @@ class Integrator {
   std::vector<bool> white_rate_;
 };
 
-std::vector<double> breakpoints(const GustPlant& p, const Turbulence& t) {
+ComplexVector plant_eigenvalues(const GustPlant& p) {
+  return p.num_states() > 0 ? eigen_decomposition(p.A, false).values : ComplexVector();
+}
+
+std::vector<double> breakpoints(const ComplexVector& eig, const Turbulence& t) {
   std::vector<double> b;
-  if (p.num_states() > 0) {
-    const auto eig = eigen_decomposition(p.A, false);
-    for (Eigen::Index i = 0; i < eig.values.size(); ++i) {
-      const double wd = std::abs(eig.values(i).imag()), s = std::abs(eig.values(i).real());
-      b.push_back(std::abs(eig.values(i)));
+  {
+    for (Eigen::Index i = 0; i < eig.size(); ++i) {
+      const double wd = std::abs(eig(i).imag()), s = std::abs(eig(i).real());
+      b.push_back(std::abs(eig(i)));
       if (wd > 0) {
         b.push_back(wd);
         for (double k : {1.0, 5.0}) {
@@ -175,8 +181,9 @@ std::vector<double> breakpoints(const GustPlant& p, const Turbulence& t) {
     }
   }
   b.push_back(t.velocity / t.scale_length);
-  b.erase(std::remove_if(b.begin(), b.end(), [](double x) { return !(x > 0) || !std::isfinite(x); }),
-          b.end());
+  b.erase(
+      std::remove_if(b.begin(), b.end(), [](double x) { return !(x > 0) || !std::isfinite(x); }),
+      b.end());
   std::sort(b.begin(), b.end());
   std::vector<double> u;
   for (double x : b)
@@ -188,14 +195,18 @@ std::vector<double> breakpoints(const GustPlant& p, const Turbulence& t) {
 
 MethodResult gust_response_frequency(const GustPlant& plant, const Turbulence& turbulence,
                                      const GustOptions& options) {
+  return frequency_path(plant, turbulence, options, plant_eigenvalues(plant));
+}
+
+MethodResult frequency_path(const GustPlant& plant, const Turbulence& turbulence,
+                            const GustOptions& options, const ComplexVector& eigenvalues) {
   validate(turbulence);
-  const RationalShape* rational =
-      options.frequency_spectrum == FrequencySpectrum::rational
-          ? &rational_shape(turbulence.kind, options.von_karman_order)
-          : nullptr;
+  const RationalShape* rational = options.frequency_spectrum == FrequencySpectrum::rational
+                                      ? &rational_shape(turbulence.kind, options.von_karman_order)
+                                      : nullptr;
   Integrator integ(plant, turbulence, rational);
   const int ny = plant.num_outputs(), K = integ.size();
-  const std::vector<double> bp = breakpoints(plant, turbulence);
+  const std::vector<double> bp = breakpoints(eigenvalues, turbulence);
   integ.tail_start_ = 4.0 * bp.back();
   std::vector<Piece> pieces;
   double lo = 0.0;
@@ -313,7 +324,7 @@ PsdTable output_psd(const GustPlant& plant, const Turbulence& turbulence,
 
 std::vector<double> default_psd_grid(const GustPlant& plant, const Turbulence& turbulence,
                                      int points) {
-  const std::vector<double> bp = breakpoints(plant, turbulence);
+  const std::vector<double> bp = breakpoints(plant_eigenvalues(plant), turbulence);
   const double lo = 1e-2 * bp.front(), hi = 1e2 * bp.back();
   std::vector<double> w;
   const int n = std::max(points, 2);

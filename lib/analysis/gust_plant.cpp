@@ -29,7 +29,8 @@ GustPlant extract_gust_plant(const StateSpace& sys, const GustPlantOptions& opti
       throw InputError(
           sys.num_disturbances() == 0
               ? "the model has no disturbance input: name a control input to treat as the gust "
-                "velocity with --gust-input (inputs: " + names_of(sys.inputs()) + ")"
+                "velocity with --gust-input (inputs: " +
+                    names_of(sys.inputs()) + ")"
               : "the model has " + std::to_string(sys.num_disturbances()) +
                     " disturbance inputs; choose one with --gust-input (disturbances: " +
                     names_of(sys.disturbances()) + ")");
@@ -65,7 +66,8 @@ GustPlant extract_gust_plant(const StateSpace& sys, const GustPlantOptions& opti
   p.d.resize(ny);
   for (int a = 0; a < n; ++a) {
     p.g(a) = g_full(keep[static_cast<std::size_t>(a)]);
-    p.state_names.push_back(sys.states()[static_cast<std::size_t>(keep[static_cast<std::size_t>(a)])].name);
+    p.state_names.push_back(
+        sys.states()[static_cast<std::size_t>(keep[static_cast<std::size_t>(a)])].name);
     for (int b = 0; b < n; ++b)
       p.A(a, b) = sys.A()(keep[static_cast<std::size_t>(a)], keep[static_cast<std::size_t>(b)]);
   }
@@ -93,10 +95,13 @@ GustPlant extract_gust_plant(const StateSpace& sys, const GustPlantOptions& opti
 
 void require_stable(const GustPlant& plant, double margin) {
   if (plant.num_states() == 0) return;
-  const auto eig = eigen_decomposition(plant.A, false);
+  require_stable_eigenvalues(eigen_decomposition(plant.A, false).values, margin);
+}
+
+void require_stable_eigenvalues(const ComplexVector& eigenvalues, double margin) {
   std::vector<std::complex<double>> bad;
-  for (Eigen::Index i = 0; i < eig.values.size(); ++i) {
-    const auto l = eig.values(i);
+  for (Eigen::Index i = 0; i < eigenvalues.size(); ++i) {
+    const auto l = eigenvalues(i);
     // Relative tolerance: a rigid-body zero eigenvalue computes as +-1e-16 |A|.
     if (l.real() >= -margin - 1e-12 * (1.0 + std::abs(l)) && l.imag() >= 0) bad.push_back(l);
   }
@@ -106,8 +111,7 @@ void require_stable(const GustPlant& plant, double margin) {
      << bad.size() << " eigenvalue(s) with Re >= " << -margin << ":";
   for (std::size_t k = 0; k < bad.size() && k < 8; ++k) {
     os << (k ? "," : "") << " " << bad[k].real() << (bad[k].imag() >= 0 ? "+" : "-")
-       << std::abs(bad[k].imag()) << "j (" << std::abs(bad[k]) / (2 * std::numbers::pi)
-       << " Hz)";
+       << std::abs(bad[k].imag()) << "j (" << std::abs(bad[k]) / (2 * std::numbers::pi) << " Hz)";
   }
   if (bad.size() > 8) os << ", ...";
   os << ". Remove rigid-body states with --exclude-states, or stabilize the plant";

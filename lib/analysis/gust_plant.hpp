@@ -30,7 +30,7 @@ struct GustPlant {
   Matrix C;  ///< ny x n
   Vector d;  ///< ny: feed-through of the gust velocity
   std::vector<std::string> output_names, output_units, state_names;
-  std::string gust_input;  ///< name of the input used as gust velocity
+  std::string gust_input;             ///< name of the input used as gust velocity
   std::vector<std::string> warnings;  ///< e.g. a removed state that still drives kept states
   int num_outputs() const { return static_cast<int>(C.rows()); }
   int num_states() const { return static_cast<int>(A.rows()); }
@@ -44,5 +44,7 @@ GustPlant extract_gust_plant(const StateSpace& sys, const GustPlantOptions& opti
 /// Throws InputError when A has an eigenvalue with Re >= -margin; the message names the
 /// eigenvalues (rad/s and Hz) and suggests excluding rigid-body states.
 void require_stable(const GustPlant& plant, double margin = 0.0);
+/// The same check on eigenvalues already computed.
+void require_stable_eigenvalues(const ComplexVector& eigenvalues, double margin = 0.0);
 
 }  // namespace ase::gust

@@ -4,6 +4,7 @@
 #include <limits>
 #include <numbers>
 
+#include "analysis/eigen_decomposition.hpp"
 #include "analysis/gust_statistics.hpp"
 #include "core/error.hpp"
 #include "linalg/lyapunov.hpp"
@@ -12,9 +13,12 @@ namespace ase::gust {
 
 std::string_view to_string(Method m) {
   switch (m) {
-    case Method::lyapunov: return "lyapunov";
-    case Method::frequency: return "frequency";
-    case Method::both: return "both";
+    case Method::lyapunov:
+      return "lyapunov";
+    case Method::frequency:
+      return "frequency";
+    case Method::both:
+      return "both";
   }
   return "both";
 }
@@ -39,16 +43,16 @@ void fill_statistics(MethodResult& r, const GustPlant& plant, const Matrix& cova
     o.rms = std::sqrt(std::max(0.0, r.covariance(i, i)));
     o.abar = o.rms / sigma_w;
     o.rate_rms = std::isinf(rate_variance(i)) ? rate_variance(i)
-                                               : std::sqrt(std::max(0.0, rate_variance(i)));
+                                              : std::sqrt(std::max(0.0, rate_variance(i)));
     o.n0 = o.rms > 0 ? o.rate_rms / (2.0 * std::numbers::pi * o.rms)
                      : std::numeric_limits<double>::quiet_NaN();
   }
   for (int i = 0; i < ny; ++i)
     for (int j = 0; j < ny; ++j) {
-      const double s = r.outputs[static_cast<std::size_t>(i)].rms *
-                       r.outputs[static_cast<std::size_t>(j)].rms;
-      r.correlation(i, j) = s > 0 ? r.covariance(i, j) / s
-                                  : std::numeric_limits<double>::quiet_NaN();
+      const double s =
+          r.outputs[static_cast<std::size_t>(i)].rms * r.outputs[static_cast<std::size_t>(j)].rms;
+      r.correlation(i, j) =
+          s > 0 ? r.covariance(i, j) / s : std::numeric_limits<double>::quiet_NaN();
     }
 }
 
@@ -67,7 +71,8 @@ MethodResult gust_response_lyapunov(const GustPlant& plant, const Turbulence& tu
   Ca.rightCols(nf) = plant.d * f.C;
   const auto lyap = linalg::solve_lyapunov(Aa, Ba * Ba.transpose());
   if (!lyap.ok())
-    throw NumericalError("gust Lyapunov solve failed: " + std::string(linalg::to_string(lyap.status)));
+    throw NumericalError("gust Lyapunov solve failed: " +
+                         std::string(linalg::to_string(lyap.status)));
   const Matrix cov = Ca * lyap.X * Ca.transpose();
   // y' = Ca Aa x_a + Ca Ba n: white (infinite variance) where Ca Ba != 0.
   const Matrix CaAa = Ca * Aa;
@@ -89,14 +94,17 @@ MethodResult gust_response_lyapunov(const GustPlant& plant, const Turbulence& tu
 GustResult gust_response(const GustPlant& plant, const Turbulence& turbulence,
                          const GustOptions& options) {
   validate(turbulence);
-  require_stable(plant);
+  // One eigenvalue computation serves the stability check and the frequency break points.
+  const ComplexVector eig =
+      plant.num_states() > 0 ? eigen_decomposition(plant.A, false).values : ComplexVector();
+  require_stable_eigenvalues(eig);
   GustResult out;
   out.turbulence = turbulence;
   out.filter = &rational_shape(turbulence.kind, options.von_karman_order);
   if (options.method != Method::frequency)
     out.lyapunov = gust_response_lyapunov(plant, turbulence, options.von_karman_order);
   if (options.method != Method::lyapunov)
-    out.frequency = gust_response_frequency(plant, turbulence, options);
+    out.frequency = frequency_path(plant, turbulence, options, eig);
   if (out.lyapunov && out.frequency) {
     for (std::size_t i = 0; i < out.lyapunov->outputs.size(); ++i) {
       const double a = out.lyapunov->outputs[i].rms, b = out.frequency->outputs[i].rms;

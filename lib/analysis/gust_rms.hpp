@@ -32,7 +32,7 @@ enum class FrequencySpectrum {
 
 struct GustOptions {
   Method method = Method::both;
-  int von_karman_order = 6;     ///< order of the rational fit used by the Lyapunov path
+  int von_karman_order = 6;          ///< order of the rational fit used by the Lyapunov path
   double relative_tolerance = 1e-9;  ///< frequency path: target relative quadrature error
   int max_evaluations = 200000;      ///< frequency path: cap on frequency-response evaluations
   FrequencySpectrum frequency_spectrum = FrequencySpectrum::exact;
@@ -47,15 +47,15 @@ struct OutputStatistics {
 };
 
 struct MethodResult {
-  std::string method;                   ///< "lyapunov" or "frequency"
+  std::string method;  ///< "lyapunov" or "frequency"
   std::vector<OutputStatistics> outputs;
-  Matrix covariance;                    ///< ny x ny, output covariance (unit_i unit_j)
-  Matrix correlation;                   ///< ny x ny, covariance_ij / (rms_i rms_j)
+  Matrix covariance;   ///< ny x ny, output covariance (unit_i unit_j)
+  Matrix correlation;  ///< ny x ny, covariance_ij / (rms_i rms_j)
   /// lyapunov: relative residual of the Lyapunov equation; frequency: estimated relative
   /// quadrature error of the variances (max over outputs).
   double error_estimate = 0;
-  int evaluations = 0;                  ///< frequency-response evaluations (frequency path)
-  bool converged = true;                ///< frequency path reached the tolerance
+  int evaluations = 0;    ///< frequency-response evaluations (frequency path)
+  bool converged = true;  ///< frequency path reached the tolerance
 };
 
 struct GustResult {
@@ -67,7 +67,8 @@ struct GustResult {
   /// The result reported as `rms`, `abar`, `n0`: the method run when only one was; with both,
   /// lyapunov for Dryden (exact) and frequency for von Karman (true spectrum, not a fit).
   const MethodResult& primary() const {
-    if (lyapunov && frequency) return turbulence.kind == SpectrumKind::dryden ? *lyapunov : *frequency;
+    if (lyapunov && frequency)
+      return turbulence.kind == SpectrumKind::dryden ? *lyapunov : *frequency;
     return lyapunov ? *lyapunov : *frequency;
   }
 };
@@ -87,8 +88,8 @@ MethodResult gust_response_frequency(const GustPlant& plant, const Turbulence& t
 /// One-sided output PSDs |H_i(jw)|^2 Phi(w) (unit^2 per rad/s) on the given grid (rad/s).
 struct PsdTable {
   std::vector<double> omega;
-  std::vector<double> gust;   ///< Phi(w)
-  Matrix outputs;             ///< omega.size() x ny
+  std::vector<double> gust;  ///< Phi(w)
+  Matrix outputs;            ///< omega.size() x ny
 };
 PsdTable output_psd(const GustPlant& plant, const Turbulence& turbulence,
                     const std::vector<double>& omegas);

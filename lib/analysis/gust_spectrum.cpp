@@ -2,11 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 #include <map>
 #include <memory>
 #include <mutex>
 #include <numbers>
+#include <sstream>
 
 #include "core/error.hpp"
 #include "linalg/lyapunov.hpp"
@@ -76,17 +76,20 @@ RationalShape fit_von_karman(int order) {
   const double a = von_karman_a();
   const double u_max = std::pow(10.0, std::min(0.5 * order, 4.0));
   std::vector<double> u;
-  for (double e = -3.0; e <= std::log10(u_max) + 1e-12; e += 1.0 / 60.0) u.push_back(std::pow(10.0, e));
+  for (double e = -3.0; e <= std::log10(u_max) + 1e-12; e += 1.0 / 60.0)
+    u.push_back(std::pow(10.0, e));
   const int nz = order - 1, np = order, m = nz + np;
   const int nk = static_cast<int>(u.size());
   Eigen::VectorXd target(nk);
-  for (int k = 0; k < nk; ++k) target(k) = std::log(spectrum_shape(SpectrumKind::von_karman, u[static_cast<std::size_t>(k)]));
+  for (int k = 0; k < nk; ++k)
+    target(k) = std::log(spectrum_shape(SpectrumKind::von_karman, u[static_cast<std::size_t>(k)]));
   // Start from the Dryden-like shape (a zero below a double pole gives the bump of F above 1
   // near u = 0.5/a), then zero-pole pairs spread to u_max, each zero 2/3 of the way to the next
   // pole (slope -2 over 2/3 and -1 over 1/3 of each step: the mean -5/3 of the tail).
   Eigen::VectorXd theta(m);
   const double rho = order > 2 ? std::pow(u_max * a, 1.0 / (order - 1)) : 1.0;
-  for (int j = 0; j < np; ++j) theta(nz + j) = std::log((1.0 / a) * std::pow(rho, std::max(j - 1, 0)));
+  for (int j = 0; j < np; ++j)
+    theta(nz + j) = std::log((1.0 / a) * std::pow(rho, std::max(j - 1, 0)));
   if (nz > 0) theta(0) = std::log(0.55 / a);
   for (int i = 1; i < nz; ++i) theta(i) = theta(nz + i) + (2.0 / 3.0) * std::log(rho);
   auto unpack = [&](const Eigen::VectorXd& t, std::vector<double>& zs, std::vector<double>& ps) {
@@ -99,7 +102,8 @@ RationalShape fit_von_karman(int order) {
     std::vector<double> zs, ps;
     unpack(t, zs, ps);
     Eigen::VectorXd r(nk);
-    for (int k = 0; k < nk; ++k) r(k) = ln_shape_model(zs, ps, u[static_cast<std::size_t>(k)]) - target(k);
+    for (int k = 0; k < nk; ++k)
+      r(k) = ln_shape_model(zs, ps, u[static_cast<std::size_t>(k)]) - target(k);
     return r;
   };
   double lambda = 1e-3;
@@ -176,14 +180,13 @@ double von_karman_a() {
 void validate(const Turbulence& t) {
   auto check = [](double v, const char* what, const char* hint) {
     if (!(std::isfinite(v) && v > 0))
-      throw InputError(std::string(what) + " = " + fmt(v) +
-                       ": expected a positive finite value" + hint);
+      throw InputError(std::string(what) + " = " + fmt(v) + ": expected a positive finite value" +
+                       hint);
   };
   if (!(t.velocity > 0))
-    throw InputError(
-        "velocity: missing or not positive (found " + fmt(t.velocity) +
-        "); the gust spectra are spatial and need the true airspeed V (m/s) to become "
-        "temporal: give --velocity or an operating point 'V' in the model");
+    throw InputError("velocity: missing or not positive (found " + fmt(t.velocity) +
+                     "); the gust spectra are spatial and need the true airspeed V (m/s) to become "
+                     "temporal: give --velocity or an operating point 'V' in the model");
   check(t.velocity, "velocity", " (m/s)");
   check(t.scale_length, "scale length L", " (m)");
   check(t.sigma, "sigma", " (RMS gust velocity, m/s)");

@@ -6,7 +6,8 @@
 /// sigma^2 = integral over 0..inf of Phi. Spatial frequency Omega (rad/m), temporal
 /// omega = V Omega (rad/s), Phi_t(omega) = Phi_s(omega / V) / V. Vertical (transverse) component:
 ///   Dryden      Phi_s(Omega) = sigma^2 (L/pi) (1 + 3 (L Omega)^2) / (1 + (L Omega)^2)^2
-///   von Karman  Phi_s(Omega) = sigma^2 (L/pi) (1 + (8/3)(a L Omega)^2) / (1 + (a L Omega)^2)^(11/6)
+///   von Karman  Phi_s(Omega) = sigma^2 (L/pi) (1 + (8/3)(a L Omega)^2) / (1 + (a L
+///   Omega)^2)^(11/6)
 /// with a = Gamma(1/3) / (sqrt(pi) Gamma(5/6)) = 1.33904 (the "1.339" of the literature; this
 /// value makes the von Karman integral exactly sigma^2). Shaping filters are driven by unit
 /// white noise n with E[n(t) n(t')] = delta(t - t'), whose one-sided PSD is 1/pi, so
@@ -53,7 +54,7 @@ struct RationalShape {
   std::vector<double> zeros, poles;
   /// max over the fit band of |ln |R|^2 - ln F| (0 for Dryden, which is exact).
   double max_log_error = 0.0;
-  double fit_band_max = 0.0;     ///< upper end of the fitted band in u (lower end 1e-3)
+  double fit_band_max = 0.0;  ///< upper end of the fitted band in u (lower end 1e-3)
   /// integral of |R(ju)|^2 over 0..inf divided by pi: filter variance / sigma^2.
   double variance_ratio = 1.0;
   std::string description;

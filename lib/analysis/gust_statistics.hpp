@@ -9,4 +9,8 @@ namespace ase::gust {
 void fill_statistics(MethodResult& r, const GustPlant& plant, const Matrix& covariance,
                      const Vector& rate_variance, double sigma_w);
 
+/// The frequency path with the eigenvalues of plant.A already known (break points).
+MethodResult frequency_path(const GustPlant& plant, const Turbulence& turbulence,
+                            const GustOptions& options, const ComplexVector& eigenvalues);
+
 }  // namespace ase::gust

@@ -32,7 +32,8 @@ std::vector<GustStudyOutcome> run_gust_study(const std::vector<GustPlant>& plant
       try {
         if (c.plant < 0 || static_cast<std::size_t>(c.plant) >= plants.size())
           throw InputError("study case " + std::to_string(i + 1) + ": plant index out of range");
-        out[i].result = gust_response(plants[static_cast<std::size_t>(c.plant)], c.turbulence, options);
+        out[i].result =
+            gust_response(plants[static_cast<std::size_t>(c.plant)], c.turbulence, options);
       } catch (const std::exception& e) {
         out[i].error = e.what();
       }

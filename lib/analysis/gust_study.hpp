@@ -14,7 +14,7 @@
 namespace ase::gust {
 
 struct GustStudyCase {
-  int plant = 0;          ///< index into the plant list
+  int plant = 0;  ///< index into the plant list
   Turbulence turbulence;
 };
 
@@ -26,9 +26,9 @@ struct GustStudyOutcome {
 /// Runs every case with `threads` workers (0: std::thread::hardware_concurrency()).
 /// `progress(done, total)` is called from the worker threads under a lock (may be empty).
 /// A case that throws ase::Error records its message and the others go on.
-std::vector<GustStudyOutcome> run_gust_study(
-    const std::vector<GustPlant>& plants, const std::vector<GustStudyCase>& cases,
-    const GustOptions& options, int threads = 0,
-    const std::function<void(int, int)>& progress = {});
+std::vector<GustStudyOutcome> run_gust_study(const std::vector<GustPlant>& plants,
+                                             const std::vector<GustStudyCase>& cases,
+                                             const GustOptions& options, int threads = 0,
+                                             const std::function<void(int, int)>& progress = {});
 
 }  // namespace ase::gust

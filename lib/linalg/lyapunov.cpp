@@ -20,22 +20,25 @@ namespace ase::linalg {
 
 std::string_view to_string(LyapunovStatus s) {
   switch (s) {
-    case LyapunovStatus::ok: return "ok";
-    case LyapunovStatus::perturbed: return "perturbed (A has eigenvalues lambda_i + lambda_j ~ 0)";
-    case LyapunovStatus::schur_failed: return "Schur decomposition did not converge";
+    case LyapunovStatus::ok:
+      return "ok";
+    case LyapunovStatus::perturbed:
+      return "perturbed (A has eigenvalues lambda_i + lambda_j ~ 0)";
+    case LyapunovStatus::schur_failed:
+      return "Schur decomposition did not converge";
   }
   return "unknown";
 }
 
-LyapunovResult solve_lyapunov(const Eigen::MatrixXd& A, const Eigen::MatrixXd& Q,
-                              LyapunovForm form, TimeBase time, const LyapunovOptions& options) {
+LyapunovResult solve_lyapunov(const Eigen::MatrixXd& A, const Eigen::MatrixXd& Q, LyapunovForm form,
+                              TimeBase time, const LyapunovOptions& options) {
   if (A.rows() != A.cols())
     throw DimensionError("solve_lyapunov: A is " + std::to_string(A.rows()) + "x" +
                          std::to_string(A.cols()) + ", expected a square matrix");
   if (Q.rows() != A.rows() || Q.cols() != A.rows())
     throw DimensionError("solve_lyapunov: Q is " + std::to_string(Q.rows()) + "x" +
-                         std::to_string(Q.cols()) + ", expected " + std::to_string(A.rows()) +
-                         "x" + std::to_string(A.rows()) + " like A");
+                         std::to_string(Q.cols()) + ", expected " + std::to_string(A.rows()) + "x" +
+                         std::to_string(A.rows()) + " like A");
   require_finite(A, "A");
   require_finite(Q, "Q");
 
@@ -68,8 +71,8 @@ LyapunovResult solve_lyapunov(const Eigen::MatrixXd& A, const Eigen::MatrixXd& Q
     throw Error("solve_lyapunov: SB03MD rejected argument " + std::to_string(-info) +
                 " (internal error)");
   r.eigenvalues.resize(n);
-  for (int i = 0; i < n; ++i) r.eigenvalues(i) = {wr[static_cast<std::size_t>(i)],
-                                                  wi[static_cast<std::size_t>(i)]};
+  for (int i = 0; i < n; ++i)
+    r.eigenvalues(i) = {wr[static_cast<std::size_t>(i)], wi[static_cast<std::size_t>(i)]};
   if (info > 0 && info <= n) {
     r.status = LyapunovStatus::schur_failed;
     r.X = Eigen::MatrixXd::Constant(n, n, std::nan(""));
@@ -88,9 +91,8 @@ LyapunovResult solve_lyapunov(const Eigen::MatrixXd& A, const Eigen::MatrixXd& Q
     res = form == LyapunovForm::controllability ? Eigen::MatrixXd(A * X + X * A.transpose() + Q)
                                                 : Eigen::MatrixXd(A.transpose() * X + X * A + Q);
   else
-    res = form == LyapunovForm::controllability
-              ? Eigen::MatrixXd(A * X * A.transpose() - X + Q)
-              : Eigen::MatrixXd(A.transpose() * X * A - X + Q);
+    res = form == LyapunovForm::controllability ? Eigen::MatrixXd(A * X * A.transpose() - X + Q)
+                                                : Eigen::MatrixXd(A.transpose() * X * A - X + Q);
   const double an = A.norm(), xn = X.norm();
   const double denom = (time == TimeBase::continuous ? 2 * an * xn : (an * an + 1) * xn) + Q.norm();
   r.residual = denom > 0 ? res.norm() / denom : res.norm();

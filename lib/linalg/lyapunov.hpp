@@ -22,10 +22,10 @@ enum class TimeBase { continuous, discrete };
 
 /// Outcome of a Lyapunov solve (maps SB03MD's INFO).
 enum class LyapunovStatus {
-  ok,                 ///< INFO = 0
-  perturbed,          ///< INFO = N+1: A and -A^T (continuous) or A and 1/A (discrete) share or
-                      ///< nearly share eigenvalues; SLICOT used perturbed values, X is unreliable
-  schur_failed,       ///< INFO in 1..N: the QR algorithm did not converge (DGEES)
+  ok,            ///< INFO = 0
+  perturbed,     ///< INFO = N+1: A and -A^T (continuous) or A and 1/A (discrete) share or
+                 ///< nearly share eigenvalues; SLICOT used perturbed values, X is unreliable
+  schur_failed,  ///< INFO in 1..N: the QR algorithm did not converge (DGEES)
 };
 
 std::string_view to_string(LyapunovStatus s);
@@ -38,10 +38,11 @@ struct LyapunovOptions {
 
 /// Solution and diagnostics.
 struct LyapunovResult {
-  Eigen::MatrixXd X;        ///< symmetric solution (already divided by `scale`)
-  double scale = 1.0;       ///< SB03MD's scale factor (<= 1, 1 unless X would overflow)
-  double separation = -1;   ///< estimated separation; -1 when not requested
-  double forward_error = -1;  ///< estimated relative Frobenius error bound of X; -1 when not requested
+  Eigen::MatrixXd X;       ///< symmetric solution (already divided by `scale`)
+  double scale = 1.0;      ///< SB03MD's scale factor (<= 1, 1 unless X would overflow)
+  double separation = -1;  ///< estimated separation; -1 when not requested
+  double forward_error =
+      -1;  ///< estimated relative Frobenius error bound of X; -1 when not requested
   /// Relative residual ||A X + X A^T + Q||_F / (2 ||A||_F ||X||_F + ||Q||_F) (form as solved).
   double residual = 0;
   Eigen::VectorXcd eigenvalues;  ///< eigenvalues of A (from the Schur form)

@@ -24,20 +24,24 @@ namespace {
 void require_square(const Eigen::MatrixXd& m, Eigen::Index n, const char* name) {
   if (m.rows() != n || m.cols() != n)
     throw DimensionError(std::string("solve_care: ") + name + " is " + std::to_string(m.rows()) +
-                         "x" + std::to_string(m.cols()) + ", expected " + std::to_string(n) +
-                         "x" + std::to_string(n));
+                         "x" + std::to_string(m.cols()) + ", expected " + std::to_string(n) + "x" +
+                         std::to_string(n));
 }
 
 }  // namespace
 
 std::string_view to_string(RiccatiStatus s) {
   switch (s) {
-    case RiccatiStatus::ok: return "ok";
-    case RiccatiStatus::schur_failed: return "Hamiltonian Schur decomposition failed";
-    case RiccatiStatus::reordering_failed: return "reordering of the Schur form failed";
+    case RiccatiStatus::ok:
+      return "ok";
+    case RiccatiStatus::schur_failed:
+      return "Hamiltonian Schur decomposition failed";
+    case RiccatiStatus::reordering_failed:
+      return "reordering of the Schur form failed";
     case RiccatiStatus::no_stable_subspace:
       return "fewer than n stable Hamiltonian eigenvalues (not stabilizable/detectable)";
-    case RiccatiStatus::singular_u11: return "U11 singular: no stabilizing solution";
+    case RiccatiStatus::singular_u11:
+      return "U11 singular: no stabilizing solution";
   }
   return "unknown";
 }
@@ -72,11 +76,20 @@ RiccatiResult solve_care(const Eigen::MatrixXd& A, const Eigen::MatrixXd& G,
     throw Error("solve_care: SB02MD rejected argument " + std::to_string(-info) +
                 " (internal error)");
   switch (info) {
-    case 0: break;
-    case 2: r.status = RiccatiStatus::schur_failed; break;
-    case 3: r.status = RiccatiStatus::reordering_failed; break;
-    case 4: r.status = RiccatiStatus::no_stable_subspace; break;
-    default: r.status = RiccatiStatus::singular_u11; break;
+    case 0:
+      break;
+    case 2:
+      r.status = RiccatiStatus::schur_failed;
+      break;
+    case 3:
+      r.status = RiccatiStatus::reordering_failed;
+      break;
+    case 4:
+      r.status = RiccatiStatus::no_stable_subspace;
+      break;
+    default:
+      r.status = RiccatiStatus::singular_u11;
+      break;
   }
   if (info != 0) {
     r.X = Eigen::MatrixXd::Constant(n, n, std::nan(""));
@@ -101,9 +114,9 @@ LqrResult lqr(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::M
     throw DimensionError("lqr: B has " + std::to_string(B.rows()) + " rows, expected " +
                          std::to_string(A.rows()) + " like A");
   if (R.rows() != B.cols() || R.cols() != B.cols())
-    throw DimensionError("lqr: R is " + std::to_string(R.rows()) + "x" +
-                         std::to_string(R.cols()) + ", expected " + std::to_string(B.cols()) +
-                         "x" + std::to_string(B.cols()) + " (one row per input)");
+    throw DimensionError("lqr: R is " + std::to_string(R.rows()) + "x" + std::to_string(R.cols()) +
+                         ", expected " + std::to_string(B.cols()) + "x" + std::to_string(B.cols()) +
+                         " (one row per input)");
   require_finite(B, "B");
   require_finite(R, "R");
   const Eigen::LLT<Eigen::MatrixXd> llt(0.5 * (R + R.transpose()));

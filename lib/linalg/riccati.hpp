@@ -22,8 +22,8 @@ std::string_view to_string(RiccatiStatus s);
 
 /// Solution and diagnostics.
 struct RiccatiResult {
-  Eigen::MatrixXd X;   ///< symmetric stabilizing solution
-  double rcond = 0;    ///< reciprocal condition number of U11 (SB02MD RCOND)
+  Eigen::MatrixXd X;  ///< symmetric stabilizing solution
+  double rcond = 0;   ///< reciprocal condition number of U11 (SB02MD RCOND)
   /// Eigenvalues of the closed-loop matrix A - G X (the stable Hamiltonian eigenvalues).
   Eigen::VectorXcd closed_loop_eigenvalues;
   /// ||Q + A^T X + X A - X G X||_F / (||Q||_F + 2 ||A||_F ||X||_F + ||G||_F ||X||_F^2).
@@ -45,8 +45,8 @@ RiccatiResult solve_care(const Eigen::MatrixXd& A, const Eigen::MatrixXd& G,
 /// LQR for x' = A x + B u minimizing the integral of x^T Q x + u^T R u (R > 0):
 /// X from the CARE with G = B R^-1 B^T, and the gain K = R^-1 B^T X (u = -K x).
 struct LqrResult {
-  Eigen::MatrixXd K;     ///< nu x nx state-feedback gain, u = -K x
-  RiccatiResult riccati; ///< X, rcond, closed-loop eigenvalues of A - B K, residual, status
+  Eigen::MatrixXd K;      ///< nu x nx state-feedback gain, u = -K x
+  RiccatiResult riccati;  ///< X, rcond, closed-loop eigenvalues of A - B K, residual, status
 };
 
 /// @throws DimensionError when sizes disagree; InputError when R is not positive definite

@@ -13,10 +13,11 @@ namespace {
 // Plunge h (rigid: integrates h'), a damped mode q; a disturbance and a control input.
 StateSpace rigid_plus_mode() {
   Matrix A = Matrix::Zero(3, 3);
-  A(0, 1) = 1.0;      // h' = hdot
-  A(1, 1) = -0.5;     // hdot' = -0.5 hdot + ...
-  A(2, 2) = -2.0;     // q' = -2 q
-  Matrix B(3, 1), G(3, 2), C = Matrix::Identity(3, 3), D = Matrix::Zero(3, 1), H = Matrix::Zero(3, 2);
+  A(0, 1) = 1.0;   // h' = hdot
+  A(1, 1) = -0.5;  // hdot' = -0.5 hdot + ...
+  A(2, 2) = -2.0;  // q' = -2 q
+  Matrix B(3, 1), G(3, 2), C = Matrix::Identity(3, 3), D = Matrix::Zero(3, 1),
+                           H = Matrix::Zero(3, 2);
   B << 0, 1, 0;
   G << 0, 0, 1, 0, 1, 0.5;
   auto named = [](std::initializer_list<const char*> names) {
@@ -75,8 +76,10 @@ TEST(GustSpectrum, ShapesAndFilters) {
   const ShapingFilter f = shaping_filter(t, 0);
   for (double w : {0.0, 0.1, 0.5, 3.0, 40.0}) {
     const std::complex<double> jw(0, w);
-    const Eigen::MatrixXcd M = jw * Eigen::MatrixXcd::Identity(2, 2) - f.A.cast<std::complex<double>>();
-    const std::complex<double> h = (f.C.cast<std::complex<double>>() * M.inverse() * f.B.cast<std::complex<double>>())(0, 0);
+    const Eigen::MatrixXcd M =
+        jw * Eigen::MatrixXcd::Identity(2, 2) - f.A.cast<std::complex<double>>();
+    const std::complex<double> h =
+        (f.C.cast<std::complex<double>>() * M.inverse() * f.B.cast<std::complex<double>>())(0, 0);
     EXPECT_NEAR(std::norm(h) / (std::numbers::pi * temporal_psd(t, w)), 1.0, 1e-12) << w;
   }
   EXPECT_THROW(rational_shape(SpectrumKind::von_karman, 0), InputError);

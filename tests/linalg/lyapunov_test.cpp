@@ -36,7 +36,8 @@ TEST(Lyapunov, SlicotReferenceExampleSB03MD) {
   ASSERT_TRUE(r.ok()) << to_string(r.status);
   EXPECT_NEAR(r.scale, scale[0], 5e-5);
   for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j) EXPECT_NEAR(r.X(i, j), xs[static_cast<std::size_t>(i * n + j)], 5e-5);
+    for (int j = 0; j < n; ++j)
+      EXPECT_NEAR(r.X(i, j), xs[static_cast<std::size_t>(i * n + j)], 5e-5);
   EXPECT_LT(r.residual, 1e-14);
   EXPECT_GT(r.separation, 0);
   EXPECT_GE(r.forward_error, 0);

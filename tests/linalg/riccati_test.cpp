@@ -32,7 +32,8 @@ TEST(Riccati, SlicotReferenceExampleSB02MD) {
   const auto r = solve_care(A, G, Q, /*scaling=*/false);  // the example's SCAL = N
   ASSERT_TRUE(r.ok()) << to_string(r.status);
   for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j) EXPECT_NEAR(r.X(i, j), xs[static_cast<std::size_t>(i * n + j)], 5e-5);
+    for (int j = 0; j < n; ++j)
+      EXPECT_NEAR(r.X(i, j), xs[static_cast<std::size_t>(i * n + j)], 5e-5);
   EXPECT_NEAR(r.rcond, rc[0], 0.005);
   // Scaling changes the conditioning estimate, not the solution.
   const auto scaled = solve_care(A, G, Q);
@@ -82,7 +83,8 @@ TEST(Riccati, UnstabilizablePairIsReported) {
 TEST(Riccati, BadInputThrows) {
   Eigen::MatrixXd A = -Eigen::MatrixXd::Identity(2, 2);
   EXPECT_THROW(solve_care(A, Eigen::MatrixXd(3, 3), A), DimensionError);
-  EXPECT_THROW(lqr(A, Eigen::MatrixXd::Ones(2, 1), A, -Eigen::MatrixXd::Identity(1, 1)), InputError);
+  EXPECT_THROW(lqr(A, Eigen::MatrixXd::Ones(2, 1), A, -Eigen::MatrixXd::Identity(1, 1)),
+               InputError);
 }
 
 }  // namespace

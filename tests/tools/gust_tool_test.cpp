@@ -10,10 +10,12 @@
 namespace ase::test {
 namespace {
 
-const std::string kModel = "'" + (source_dir() / "models/two_dof_oscillator/two_dof_oscillator.yaml").string() + "'";
+const std::string kModel =
+    "'" + (source_dir() / "models/two_dof_oscillator/two_dof_oscillator.yaml").string() + "'";
 
 TEST(GustTool, JsonHasPerOutputStatistics) {
-  const auto r = run_tool("ase-gust", kModel + " --velocity 100 --scale-length 50 --spectrum dryden --format json");
+  const auto r = run_tool(
+      "ase-gust", kModel + " --velocity 100 --scale-length 50 --spectrum dryden --format json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   ASSERT_EQ(j["outputs"].size(), 3u);
@@ -31,7 +33,8 @@ TEST(GustTool, CsvColumnsAndDiscreteGusts) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(r.out.substr(0, r.out.find('\n')),
             "output,unit,rms,abar,n0,rate_rms,method,rms_lyapunov,rms_frequency,rms_rel_diff");
-  r = run_tool("ase-gust", kModel + " --velocity 100 --discrete --gradients 9,50,107 --format json");
+  r = run_tool("ase-gust",
+               kModel + " --velocity 100 --discrete --gradients 9,50,107 --format json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["cases"].size(), 3u);
@@ -53,11 +56,13 @@ TEST(GustTool, StudyTableAndFileErrors) {
   const auto dir = temp_dir();
   {
     std::ofstream f(dir / "study.yaml");
-    f << "plants: [" << (source_dir() / "models/two_dof_oscillator/two_dof_oscillator.yaml").string()
+    f << "plants: ["
+      << (source_dir() / "models/two_dof_oscillator/two_dof_oscillator.yaml").string()
       << "]\nspectra: [dryden, vonkarman]\nscale_lengths: [50, 762]\nvelocities: [80, 120]\n"
          "outputs: disp1\n";
   }
-  auto r = run_tool("ase-gust", "--study '" + (dir / "study.yaml").string() + "' --quiet --format csv");
+  auto r =
+      run_tool("ase-gust", "--study '" + (dir / "study.yaml").string() + "' --quiet --format csv");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   int lines = 0;
   for (char c : r.out) lines += c == '\n';

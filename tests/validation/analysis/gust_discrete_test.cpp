@@ -50,7 +50,8 @@ TEST(DiscreteGustValidation, DesignGustVelocityFollowsCs25) {
   o.keep_histories = false;
   const auto r = discrete_gust_response(first_order(2.0), o);
   EXPECT_NEAR(r.cases[1].u_ds, 17.07 * 0.8 / std::sqrt(0.5), 1e-12);
-  EXPECT_NEAR(r.cases[0].u_ds, 17.07 * 0.8 * std::pow(9.0 / 107.0, 1.0 / 6.0) / std::sqrt(0.5), 1e-12);
+  EXPECT_NEAR(r.cases[0].u_ds, 17.07 * 0.8 * std::pow(9.0 / 107.0, 1.0 / 6.0) / std::sqrt(0.5),
+              1e-12);
   EXPECT_NEAR(r.cases[0].duration, 2 * 9.0 / 200, 1e-15);
 }
 
@@ -67,7 +68,8 @@ TEST(DiscreteGustValidation, FirstOrderResponseMatchesClosedForm) {
     double peak = 0;
     for (std::size_t k = 0; k < c.time.size(); ++k) {
       const double y = exact(a, c.u_ds, c.duration, c.time[k]);
-      EXPECT_NEAR(c.outputs(static_cast<Eigen::Index>(k), 0), y, 1e-6 * c.u_ds) << c.H << " t=" << c.time[k];
+      EXPECT_NEAR(c.outputs(static_cast<Eigen::Index>(k), 0), y, 1e-6 * c.u_ds)
+          << c.H << " t=" << c.time[k];
       peak = std::max(peak, y);
     }
     EXPECT_NEAR(c.peak_max[0], peak, 1e-6 * c.u_ds);

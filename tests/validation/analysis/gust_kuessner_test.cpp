@@ -19,7 +19,7 @@ namespace {
 
 constexpr double kPi = std::numbers::pi;
 constexpr double kRho = 1.225, kB = 1.0, kV = 100.0;  // kg/m^3, semichord m, m/s
-const double a1 = 0.13 * kV / kB, a2 = kV / kB;      // 1/s
+const double a1 = 0.13 * kV / kB, a2 = kV / kB;       // 1/s
 
 GustPlant kuessner_section() {
   GustPlant p;
