@@ -244,5 +244,38 @@ TEST(RootLocus, OpenLoopZerosOfStaticLoop) {
   EXPECT_EQ(transmission_zeros(ol).size(), transmission_zeros(plant).size());
 }
 
+
+TEST(RootLocus, DynamicControllerEqualsDirectClosedLoop) {
+  // Controller x_c' = -a x_c + y1, u1 = c x_c, scaled by the loop gain k.
+  const StateSpace plant = two_mass_plant();
+  const double a = 3.0, c = 2.0;
+  Signal in, out, state;
+  in.name = "y1";
+  out.name = "u1";
+  state.name = "xc";
+  const StateSpace ctrl = StateSpace::without_disturbances(
+      Matrix::Constant(1, 1, -a), Matrix::Constant(1, 1, 1.0), Matrix::Constant(1, 1, c),
+      Matrix::Zero(1, 1), {state}, {in}, {out});
+  GainLoop loop;
+  loop.controller = ctrl;
+  const auto f = gain_loop_state_matrix(plant, loop);
+  for (double k : {0.0, -0.7, -3.0}) {
+    Matrix ref(6, 6);
+    ref << plant.A(), k * c * plant.B(), plant.C(), Matrix::Constant(1, 1, -a);
+    const ComplexVector e1 = Eigen::EigenSolver<Matrix>(ref).eigenvalues();
+    const ComplexVector e2 = Eigen::EigenSolver<Matrix>(f(k)).eigenvalues();
+    for (int i = 0; i < 6; ++i) {
+      double best = 1e300;
+      for (int j = 0; j < 6; ++j) best = std::min(best, std::abs(e1(i) - e2(j)));
+      EXPECT_LT(best, 1e-9) << "k = " << k;
+    }
+  }
+  // L(s) = G(s) c / (s + a): the controller adds no finite zero.
+  const ComplexVector zl = transmission_zeros(open_loop(plant, loop));
+  const ComplexVector zp = transmission_zeros(plant);
+  ASSERT_EQ(zl.size(), zp.size());
+  for (int i = 0; i < zl.size(); ++i) EXPECT_LT(std::abs(zl(i) - zp(i)), 1e-8);
+}
+
 }  // namespace
 }  // namespace ase
