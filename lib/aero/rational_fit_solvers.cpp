@@ -224,6 +224,128 @@ bool alternate(const Block& b, const std::vector<double>& lags, const Constraint
   return true;
 }
 
+// Karpel's alternation with the polynomial coefficients eliminated in closed form. Every
+// element shares the polynomial basis P and the lag basis L (columns p/(p + b_m) at p = i k),
+// so with a = Cp^+ (c - Lc g) + Np z (constraints Cp a + Lc g = c, g = D_i o E_j the lag
+// coefficients of the element) the optimal z leaves the projected residual
+//   Pi W [(L - P Cp^+ Lc) g - (y - P Cp^+ c)] = M g - r_ij,  Pi = I - Pn Pn^+, Pn = W P Np,
+// and each half-step is a least-squares problem with only n_a unknowns. Returns false when the
+// polynomial constraints are dependent (the caller then uses the general alternation).
+bool minstate_projected(const Block& b, const std::vector<double>& lags, const Constraints& c,
+                        const FitOptions& o, BlockFit& f) {
+  const int np = num_poly(c), na = static_cast<int>(lags.size());
+  const int nk = static_cast<int>(b.k.size());
+  const Eigen::Index R = b.rows(), C = b.cols(), nr = 2 * nk;
+  Matrix P = Matrix::Zero(nr, np), L(nr, na);
+  Vector w(nr);
+  for (int l = 0; l < nk; ++l) {
+    const auto ls = static_cast<std::size_t>(l);
+    poly_rows(b.k[ls], c, P.block(2 * l, 0, 1, np), P.block(2 * l + 1, 0, 1, np));
+    for (int m = 0; m < na; ++m) {
+      const auto t = lag_term(b.k[ls], lags[static_cast<std::size_t>(m)]);
+      L(2 * l, m) = t.real();
+      L(2 * l + 1, m) = t.imag();
+    }
+    w(2 * l) = w(2 * l + 1) = b.w_freq[ls];
+  }
+  std::vector<Eigen::Index> crow;
+  for (int pnt : constraint_points(c)) {
+    crow.push_back(2 * pnt);
+    if (b.k[static_cast<std::size_t>(pnt)] > 0.0 && pnt == c.exact) crow.push_back(2 * pnt + 1);
+  }
+  const auto ncons = static_cast<Eigen::Index>(crow.size());
+  Matrix Cp(ncons, np), Lc(ncons, na);
+  for (Eigen::Index r = 0; r < ncons; ++r) {
+    Cp.row(r) = P.row(crow[static_cast<std::size_t>(r)]);
+    Lc.row(r) = L.row(crow[static_cast<std::size_t>(r)]);
+  }
+  Matrix Cpp = Matrix::Zero(np, ncons), Np = Matrix::Identity(np, np);
+  if (ncons > 0) {
+    Eigen::ColPivHouseholderQR<Matrix> qc(Cp.transpose());
+    if (qc.rank() < ncons || ncons > np) return false;
+    Cpp = Cp.completeOrthogonalDecomposition().pseudoInverse();
+    const Matrix Q = qc.householderQ();
+    Np = Q.rightCols(np - ncons);
+  }
+  const Matrix Pn = w.asDiagonal() * P * Np;
+  Matrix Q1(nr, 0), Pn_pinv(0, nr);
+  if (Pn.cols() > 0) {
+    const Eigen::HouseholderQR<Matrix> qp(Pn);
+    Q1 = Matrix(qp.householderQ()).leftCols(Pn.cols());
+    Pn_pinv = Pn.completeOrthogonalDecomposition().pseudoInverse();
+  }
+  auto project = [&](const Matrix& x) { return Matrix(x - Q1 * (Q1.transpose() * x)); };
+  const Matrix M = project(w.asDiagonal() * (L - P * Cpp * Lc));
+  // Data of every element, column-major (i + R j).
+  Matrix Y(nr, R * C), r(nr, R * C), Cv(ncons, R * C);
+  for (Eigen::Index j = 0; j < C; ++j)
+    for (Eigen::Index i = 0; i < R; ++i)
+      for (int l = 0; l < nk; ++l) {
+        const auto q = b.q[static_cast<std::size_t>(l)](i, j);
+        Y(2 * l, i + R * j) = q.real();
+        Y(2 * l + 1, i + R * j) = q.imag();
+      }
+  for (Eigen::Index k = 0; k < ncons; ++k) Cv.row(k) = Y.row(crow[static_cast<std::size_t>(k)]);
+  r = project(w.asDiagonal() * (Y - P * Cpp * Cv));
+  auto error = [&]() {
+    double J = 0.0;
+    for (Eigen::Index j = 0; j < C; ++j)
+      for (Eigen::Index i = 0; i < R; ++i) {
+        const Vector g = f.D.row(i).transpose().cwiseProduct(f.E.col(j));
+        J += b.w_element(i, j) * b.w_element(i, j) * (M * g - r.col(i + R * j)).squaredNorm();
+      }
+    return J;
+  };
+  // One half-step: for each line (row i when solving D, column j when solving E) stack the
+  // elements of the line, w_ij M diag(fixed factor), and solve for the line's factor.
+  auto half_step = [&](bool solve_e) {
+    const Eigen::Index lines = solve_e ? C : R, others = solve_e ? R : C;
+    for (Eigen::Index line = 0; line < lines; ++line) {
+      Matrix A(others * nr, na);
+      Vector y(others * nr);
+      for (Eigen::Index o2 = 0; o2 < others; ++o2) {
+        const Eigen::Index i = solve_e ? o2 : line, j = solve_e ? line : o2;
+        const Vector fixed = solve_e ? Vector(f.D.row(i).transpose()) : Vector(f.E.col(j));
+        const double we = b.w_element(i, j);
+        A.middleRows(o2 * nr, nr) = we * (M * fixed.asDiagonal());
+        y.segment(o2 * nr, nr) = we * r.col(i + R * j);
+      }
+      const Vector x = A.completeOrthogonalDecomposition().solve(y);
+      if (solve_e)
+        f.E.col(line) = x;
+      else
+        f.D.row(line) = x.transpose();
+    }
+  };
+  double J = error();
+  for (int it = 0; it < o.max_iterations; ++it) {
+    half_step(false);
+    half_step(true);
+    for (Eigen::Index m = 0; m < na; ++m) {
+      const double dn = f.D.col(m).norm(), en = f.E.row(m).norm();
+      if (dn > 0.0 && en > 0.0) {
+        const double sc = std::sqrt(en / dn);
+        f.D.col(m) *= sc;
+        f.E.row(m) /= sc;
+      }
+    }
+    const double Jn = error();
+    const bool done = std::abs(J - Jn) <= o.tolerance * std::max(J, 1e-300);
+    J = Jn;
+    if (done) break;
+  }
+  // Recover the polynomial coefficients of every element at the final D, E.
+  for (Eigen::Index j = 0; j < C; ++j)
+    for (Eigen::Index i = 0; i < R; ++i) {
+      const Vector g = f.D.row(i).transpose().cwiseProduct(f.E.col(j));
+      const Vector a_p = Cpp * (Cv.col(i + R * j) - Lc * g);
+      const Vector z = Pn_pinv * (w.asDiagonal() * (Y.col(i + R * j) - P * a_p - L * g));
+      const Vector a = a_p + Np * z;
+      store_poly(c, a, 0, i, j, f.A0, f.A1, f.A2);
+    }
+  return true;
+}
+
 BlockFit minstate_block(const Block& b, const std::vector<double>& lags, const Constraints& c,
                         const FitOptions& o) {
   // Start from a Roger fit with the same roots: the dominant singular pair of each Roger lag
@@ -246,6 +368,7 @@ BlockFit minstate_block(const Block& b, const std::vector<double>& lags, const C
     }
   }
   f.lag_matrices.clear();
+  if (minstate_projected(b, lags, c, o, f)) return f;
   double J = block_error(b, f, lags, true);
   for (int it = 0; it < o.max_iterations; ++it) {
     if (!alternate(b, lags, c, false, f) || !alternate(b, lags, c, true, f))
