@@ -128,7 +128,7 @@ std::vector<int> select_signals(const SignalList& list, std::string_view selecti
           if (seen.insert(static_cast<int>(i)).second) out.push_back(static_cast<int>(i));
         }
       }
-      if (!any)
+      if (!any && item != "*")  // '*' means "all", also when there are none
         throw SignalError("no " + std::string(what) + " matches '" + std::string(item) + "'" +
                           suggestion_text(list, item));
     }

@@ -56,7 +56,8 @@ int find_signal(const SignalList& list, std::string_view name);
 int require_signal(const SignalList& list, std::string_view name, std::string_view what);
 
 /// Indices of the signals matching a selection: a comma-separated list of names or glob
-/// patterns ('*' and '?'); an entry that matches nothing throws SignalError with close matches.
+/// patterns ('*' and '?'); an entry that matches nothing throws SignalError with close matches
+/// (except a bare '*', which selects all signals, also when the list is empty).
 /// An empty selection selects everything. Order follows the selection, then the list.
 std::vector<int> select_signals(const SignalList& list, std::string_view selection,
                                 std::string_view what);

@@ -53,6 +53,8 @@ TEST(Signal, UnmatchedSelectionNamesWhatAndClosestNames) {
     EXPECT_THAT(e.what(), testing::HasSubstr("no input matches 'gen*'"));
   }
   EXPECT_THROW(select_signals(SignalList{}, "x", "input"), SignalError);
+  EXPECT_THROW(select_signals(SignalList{}, "x*", "input"), SignalError);
+  EXPECT_TRUE(select_signals(SignalList{}, "*", "input").empty());  // '*' = all, even none
 }
 
 TEST(Signal, CloseMatchesAreRankedByEditDistance) {
