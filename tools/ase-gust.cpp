@@ -453,6 +453,8 @@ void run_study(Settings s) {
       s.method = text_list(y, node, p, fname).front();
     else if (key == "vk_order") {
       const double v = number_list(y, node, p, fname).front();
+      if (!(v >= 1 && v <= 12 && v == std::floor(v)))
+        throw InputError(fname + ": " + y.locate(p) + ": vk_order: expected an integer 1..12");
       s.vk_order = static_cast<int>(v);
     } else
       throw InputError(fname + ": " + y.locate(p) + ": unknown key '" + key +
