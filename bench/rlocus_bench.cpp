@@ -66,7 +66,11 @@ void BM_RootLocusSweep(benchmark::State& state) {
   }
   state.counters["evaluations"] = static_cast<double>(evaluations);
 }
-BENCHMARK(BM_RootLocusSweep)->Args({50, 1})->Args({200, 1})->Args({200, 0})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_RootLocusSweep)
+    ->Args({50, 1})
+    ->Args({200, 1})
+    ->Args({200, 0})
+    ->Unit(benchmark::kMillisecond);
 
 void BM_Assignment(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));

@@ -72,7 +72,8 @@ int main(int argc, char** argv) {
       "  by exact discretization (matrix exponential, first-order hold); CSV columns time, the\n"
       "  input, then every selected output (docs/analysis-rlocus.md).\n"};
   app.name("ase-response");
-  ase::tool::setup_app(app, "ase-response plant.yaml --bode --from force2 --to acc2 --freq 0.01:10:400 -o bode.csv");
+  ase::tool::setup_app(
+      app, "ase-response plant.yaml --bode --from force2 --to acc2 --freq 0.01:10:400 -o bode.csv");
   std::string plant_file, from, to, freq, shape, table, output;
   bool bode = false, linear = false;
   double dt = 0.0, t_end = 0.0;
@@ -82,8 +83,9 @@ int main(int argc, char** argv) {
   app.add_option("--time", shape, "time response to step, impulse, 1-cos, sine-sweep or table")
       ->check(CLI::IsMember({"step", "impulse", "1-cos", "sine-sweep", "sweep", "table"}));
   app.add_option("--from", from, "input or disturbance name driven")->required();
-  app.add_option("--to", to, "output name (--bode: exactly one); --time: names or glob patterns, "
-                             "comma-separated (default all)");
+  app.add_option("--to", to,
+                 "output name (--bode: exactly one); --time: names or glob patterns, "
+                 "comma-separated (default all)");
   app.add_option("--freq", freq, "START:STOP:N in Hz (N points, both ends; logarithmic spacing)");
   app.add_flag("--linear", linear, "linear frequency spacing instead of logarithmic");
   app.add_option("--dt", dt, "time step, s (--time)");
@@ -93,7 +95,8 @@ int main(int argc, char** argv) {
   app.add_option("--duration", u.duration, "1-cos pulse length or sweep duration, s (default 1)");
   app.add_option("--f0", u.f0_hz, "sine sweep start frequency, Hz (default 0.1)");
   app.add_option("--f1", u.f1_hz, "sine sweep end frequency, Hz (default 10)");
-  app.add_option("--table", table, "input table for --time table: CSV with two columns time (s), value");
+  app.add_option("--table", table,
+                 "input table for --time table: CSV with two columns time (s), value");
   app.add_option("-o,--output", output, "write to this file instead of stdout");
   return ase::tool::run(app, argc, argv, [&] {
     if (bode == !shape.empty()) throw InputError("give exactly one of --bode and --time SHAPE");
@@ -108,7 +111,8 @@ int main(int argc, char** argv) {
       write = [&, in, out, f_hz](std::ostream& os) { write_bode(sys, in, out, f_hz, os); };
     } else {
       if (!(dt > 0.0)) throw InputError("--time needs --dt > 0 (s), found " + format_double(dt));
-      if (!(t_end > 0.0)) throw InputError("--time needs --t-end > 0 (s), found " + format_double(t_end));
+      if (!(t_end > 0.0))
+        throw InputError("--time needs --t-end > 0 (s), found " + format_double(t_end));
       u.shape = input_shape_from_string(shape);
       if (u.shape == InputShape::table) {
         if (table.empty()) throw InputError("--time table needs --table FILE.csv (time, value)");
@@ -126,7 +130,9 @@ int main(int argc, char** argv) {
       const TimeResponse r = simulate(sys, in, u, dt, t_end);
       write = [&, r, outputs](std::ostream& os) { write_time(sys, r, outputs, from, os); };
     }
-    if (output.empty()) write(std::cout);
-    else write_text_atomically(output, write);
+    if (output.empty())
+      write(std::cout);
+    else
+      write_text_atomically(output, write);
   });
 }

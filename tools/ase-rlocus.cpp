@@ -106,7 +106,8 @@ EigenvalueLabeler dominant_labeler(const SignalList& states, int count) {
       for (std::size_t m = 1; m < r.modes.size(); ++m) {
         if (std::abs(r.modes[m].eigenvalue - z) < std::abs(r.modes[best].eigenvalue - z)) best = m;
       }
-      if (!r.modes.empty()) labels[static_cast<std::size_t>(k)] = dominant_states_text(r.modes[best], states);
+      if (!r.modes.empty())
+        labels[static_cast<std::size_t>(k)] = dominant_states_text(r.modes[best], states);
     }
     return labels;
   };
@@ -133,7 +134,9 @@ void write_csv(const SweepResult& r, const ComplexVector& zeros, std::ostream& o
       const auto z = r.eigenvalues(k, b);
       out << p << ',' << b + 1 << ',' << format_double(z.real()) << ',' << format_double(z.imag())
           << ',' << format_double(freq_hz_of(z)) << ',' << format_double(damping_of(z)) << ','
-          << csv_field(r.labels.empty() ? "" : r.labels[static_cast<std::size_t>(k)][static_cast<std::size_t>(b)])
+          << csv_field(r.labels.empty()
+                           ? ""
+                           : r.labels[static_cast<std::size_t>(k)][static_cast<std::size_t>(b)])
           << '\n';
     }
   }
@@ -170,7 +173,9 @@ void write_json(const SweepResult& r, const ComplexVector& zeros, const nlohmann
                      {"freq_hz", freq_hz_of(v)},
                      {"damping", damping_of(v)},
                      {"dominant_states",
-                      r.labels.empty() ? "" : r.labels[static_cast<std::size_t>(k)][static_cast<std::size_t>(b)]}});
+                      r.labels.empty()
+                          ? ""
+                          : r.labels[static_cast<std::size_t>(k)][static_cast<std::size_t>(b)]}});
     }
     points.push_back({{"param", r.parameters[static_cast<std::size_t>(k)]},
                       {"refined", r.refined[static_cast<std::size_t>(k)] != 0},
@@ -187,15 +192,19 @@ void write_json(const SweepResult& r, const ComplexVector& zeros, const nlohmann
 
 int main(int argc, char** argv) {
   CLI::App app{
-      "Root locus and eigenvalue sweep: tracks every eigenvalue branch of the closed loop (or of a\n"
-      "re-linearized model) over a parameter range, refines the step where branches come close, and\n"
+      "Root locus and eigenvalue sweep: tracks every eigenvalue branch of the closed loop (or of "
+      "a\n"
+      "re-linearized model) over a parameter range, refines the step where branches come close, "
+      "and\n"
       "locates crossings of the imaginary axis by bisection (summary on stderr).\n"
       "Feedback is positive: u += gain * K * y (a stabilizing loop has a negative gain).\n"
-      "CSV columns: param, branch, real, imag, freq_hz (= |lambda|/2pi), damping (= -Re/|lambda|),\n"
+      "CSV columns: param, branch, real, imag, freq_hz (= |lambda|/2pi), damping (= "
+      "-Re/|lambda|),\n"
       "dominant_states; leading '# zero,RE,IM' lines list the open-loop transmission zeros\n"
       "(docs/analysis-rlocus.md).\n"};
   app.name("ase-rlocus");
-  ase::tool::setup_app(app, "ase-rlocus plant.yaml --sweep gain=0:-0.05:-5 --feedback 'acc2->force2' -o locus.csv");
+  ase::tool::setup_app(
+      app, "ase-rlocus plant.yaml --sweep gain=0:-0.05:-5 --feedback 'acc2->force2' -o locus.csv");
   std::string plant_file, sweep, feedback, format, output;
   bool logarithmic = false, quiet = false;
   int threads = 0, dominant = 3, max_depth = 6;
@@ -212,10 +221,13 @@ int main(int argc, char** argv) {
   app.add_option("--format", format, "csv or json (default from the extension of -o, else csv)")
       ->check(CLI::IsMember({"csv", "json"}));
   app.add_option("-o,--output", output, "write to this file instead of stdout");
-  app.add_option("--threads", threads, "worker threads (default: all cores)")->check(CLI::Range(0, 1024));
-  app.add_option("--dominant", dominant, "dominant states listed per eigenvalue (default 3, 0 = none)")
+  app.add_option("--threads", threads, "worker threads (default: all cores)")
+      ->check(CLI::Range(0, 1024));
+  app.add_option("--dominant", dominant,
+                 "dominant states listed per eigenvalue (default 3, 0 = none)")
       ->check(CLI::Range(0, 1000));
-  app.add_option("--refine-depth", max_depth, "at most 2^N sub-steps per step where branches come close (default 6)")
+  app.add_option("--refine-depth", max_depth,
+                 "at most 2^N sub-steps per step where branches come close (default 6)")
       ->check(CLI::Range(0, 20));
   app.add_flag("-q,--quiet", quiet, "no progress and no crossing summary on stderr");
   return ase::tool::run(app, argc, argv, [&] {
@@ -225,15 +237,17 @@ int main(int argc, char** argv) {
     options.threads = threads;
     options.logarithmic = logarithmic;
     options.max_refinement_depth = max_depth;
-    nlohmann::json head{{"tool", "ase-rlocus"}, {"plant", plant_file}, {"parameter", range.name},
-                        {"start", range.start}, {"step", range.step}, {"stop", range.stop},
+    nlohmann::json head{{"tool", "ase-rlocus"},      {"plant", plant_file},
+                        {"parameter", range.name},   {"start", range.start},
+                        {"step", range.step},        {"stop", range.stop},
                         {"logarithmic", logarithmic}};
     StateMatrixFunction a_of_p;
     ComplexVector zeros;
     SignalList states;
     if (range.name == "gain") {
       const StateSpace plant = read_state_space(plant_file);
-      const GainLoop loop = feedback.empty() ? default_loop(plant) : parse_feedback(feedback, plant);
+      const GainLoop loop =
+          feedback.empty() ? default_loop(plant) : parse_feedback(feedback, plant);
       a_of_p = gain_loop_state_matrix(plant, loop);
       states = close_gain_loop(plant, loop, 0.0).states();
       zeros = transmission_zeros(open_loop(plant, loop));
@@ -243,7 +257,8 @@ int main(int argc, char** argv) {
         throw InputError("--feedback applies to a gain sweep (--sweep gain=...), not to '" +
                          range.name + "'");
       }
-      std::shared_ptr<const RelinearizableModel> model = open_relinearizable(plant_file, range.name);
+      std::shared_ptr<const RelinearizableModel> model =
+          open_relinearizable(plant_file, range.name);
       a_of_p = operating_point_state_matrix(model, range.name);
       OperatingPoint op = model->nominal();
       op.set(range.name, values.front());
@@ -258,13 +273,18 @@ int main(int argc, char** argv) {
     }
     const SweepResult result = sweep_eigenvalues(a_of_p, values, options);
     if (progress) std::cerr << "\n";
-    if (format.empty()) format = !output.empty() && lower_extension(output) == ".json" ? "json" : "csv";
+    if (format.empty())
+      format = !output.empty() && lower_extension(output) == ".json" ? "json" : "csv";
     auto write = [&](std::ostream& out) {
-      if (format == "json") write_json(result, zeros, head, out);
-      else write_csv(result, zeros, out);
+      if (format == "json")
+        write_json(result, zeros, head, out);
+      else
+        write_csv(result, zeros, out);
     };
-    if (output.empty()) write(std::cout);
-    else write_text_atomically(output, write);
+    if (output.empty())
+      write(std::cout);
+    else
+      write_text_atomically(output, write);
     if (!quiet) {
       std::cerr << "ase-rlocus: " << result.parameters.size() << " points (" << values.size()
                 << " on the grid), " << result.eigenvalues.cols() << " branches, "

@@ -75,8 +75,7 @@ std::vector<int> match_branches(const EigenDecomposition& previous, const EigenD
   if (use_vectors && options.correlation_weight > 0.0) {
     for (int a = 0; a < m; ++a) {
       for (int b = 0; b < m; ++b) {
-        const double corr =
-            std::abs(previous.vectors.col(rows[a]).dot(next.vectors.col(cols[b])));
+        const double corr = std::abs(previous.vectors.col(rows[a]).dot(next.vectors.col(cols[b])));
         cost(a, b) += options.correlation_weight * (1.0 - std::min(corr, 1.0));
       }
     }

@@ -14,7 +14,8 @@ enum class InputHold {
 };
 
 /// x_k+1 = Phi x_k + (Gamma0 - Gamma1) u_k + Gamma1 u_k+1, exact for the chosen hold, with
-///   Phi = e^(A dt),  Gamma0 = int_0^dt e^(A s) ds B,  Gamma1 = (1/dt) int_0^dt e^(A (dt - s)) B s ds
+///   Phi = e^(A dt),  Gamma0 = int_0^dt e^(A s) ds B,  Gamma1 = (1/dt) int_0^dt e^(A (dt - s)) B s
+///   ds
 /// (Gamma1 = 0 for the zero-order hold). All three come from one exponential of the augmented
 /// matrix  [A B 0; 0 0 I/dt; 0 0 0] dt  (Franklin, Powell & Workman, Digital Control, sec. 6.3),
 /// so A may be singular (integrators, rigid-body modes).

@@ -47,7 +47,8 @@ std::vector<ComplexMatrix> frequency_response(const StateSpace& sys, const std::
   std::vector<ComplexMatrix> out;
   out.reserve(omegas.size());
   if (n == 0 || m == 0 || p == 0) {
-    for (std::size_t k = 0; k < omegas.size(); ++k) out.emplace_back(d.cast<std::complex<double>>());
+    for (std::size_t k = 0; k < omegas.size(); ++k)
+      out.emplace_back(d.cast<std::complex<double>>());
     return out;
   }
   Matrix a = sys.A();
@@ -65,8 +66,8 @@ std::vector<ComplexMatrix> frequency_response(const StateSpace& sys, const std::
     const char inita = k == 0 ? 'G' : 'H';
     const std::complex<double> s(0.0, omegas[k]);
     int info = 0;
-    tb05ad_(&baleig, &inita, &n, &m, &p, &s, a.data(), &lda, b.data(), &ldb, c.data(), &ldc,
-            &rcond, g.data(), &ldg, evre.data(), evim.data(), hinvb.data(), &ldh, iwork.data(),
+    tb05ad_(&baleig, &inita, &n, &m, &p, &s, a.data(), &lda, b.data(), &ldb, c.data(), &ldc, &rcond,
+            g.data(), &ldg, evre.data(), evim.data(), hinvb.data(), &ldh, iwork.data(),
             dwork.data(), &ldwork, zwork.data(), &lzwork, &info, 1, 1);
     if (info == 2) {
       throw NumericalError("frequency_response: j*omega with omega = " + std::to_string(omegas[k]) +

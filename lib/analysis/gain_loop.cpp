@@ -39,17 +39,16 @@ StateSpace open_loop(const StateSpace& plant, const GainLoop& loop) {
     // Outputs: the controller's (the last ones of the chain).
     const int ny_c = loop.controller->num_outputs();
     const int ny = sel.num_outputs();
-    return StateSpace::without_disturbances(sel.A(), sel.B(), sel.C().bottomRows(ny_c),
-                                            sel.D().bottomRows(ny_c), sel.states(), sel.inputs(),
-                                            SignalList(sel.outputs().begin() + (ny - ny_c),
-                                                       sel.outputs().end()));
+    return StateSpace::without_disturbances(
+        sel.A(), sel.B(), sel.C().bottomRows(ny_c), sel.D().bottomRows(ny_c), sel.states(),
+        sel.inputs(), SignalList(sel.outputs().begin() + (ny - ny_c), sel.outputs().end()));
   }
   const StateSpace sel = select(plant, join(loop.inputs), join(loop.outputs));
   if (loop.K.rows() != sel.num_inputs() || loop.K.cols() != sel.num_outputs()) {
-    throw DimensionError("gain matrix is " + std::to_string(loop.K.rows()) + "x" +
-                         std::to_string(loop.K.cols()) + ", the loop has " +
-                         std::to_string(sel.num_inputs()) + " inputs and " +
-                         std::to_string(sel.num_outputs()) + " outputs (expected inputs x outputs)");
+    throw DimensionError(
+        "gain matrix is " + std::to_string(loop.K.rows()) + "x" + std::to_string(loop.K.cols()) +
+        ", the loop has " + std::to_string(sel.num_inputs()) + " inputs and " +
+        std::to_string(sel.num_outputs()) + " outputs (expected inputs x outputs)");
   }
   return StateSpace::without_disturbances(sel.A(), sel.B(), loop.K * sel.C(), loop.K * sel.D(),
                                           sel.states(), sel.inputs(),

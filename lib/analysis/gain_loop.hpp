@@ -20,9 +20,9 @@ namespace ase {
 /// Feedback is positive (docs/design.md): a stabilizing loop is swept with negative k, or K
 /// carries the sign.
 struct GainLoop {
-  std::vector<std::string> outputs;  ///< plant outputs read (static loop)
-  std::vector<std::string> inputs;   ///< plant inputs driven (static loop)
-  Matrix K;                          ///< static gain matrix (inputs x outputs)
+  std::vector<std::string> outputs;      ///< plant outputs read (static loop)
+  std::vector<std::string> inputs;       ///< plant inputs driven (static loop)
+  Matrix K;                              ///< static gain matrix (inputs x outputs)
   std::optional<StateSpace> controller;  ///< set for a dynamic loop (then outputs/inputs unused)
 };
 

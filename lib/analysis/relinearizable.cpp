@@ -29,7 +29,8 @@ std::string join(const std::vector<std::string>& names) {
 void register_relinearizer(RelinearizerEntry entry) {
   std::lock_guard<std::mutex> lock(registry_mutex());
   auto& r = registry();
-  const auto it = std::find_if(r.begin(), r.end(), [&](const auto& e) { return e.name == entry.name; });
+  const auto it =
+      std::find_if(r.begin(), r.end(), [&](const auto& e) { return e.name == entry.name; });
   if (it != r.end()) {
     *it = std::move(entry);
   } else {

@@ -216,11 +216,12 @@ class Engine {
     const Eigen::Index n = right.d.values.size();
     for (Eigen::Index b = 0; b < n; ++b) {
       const auto zl = last_.d.values(b), zr = right.d.values(b);
-      const bool l_neg = zl.real() < -axis_tol(zl), l_pos = zl.real() > axis_tol(zl);
-      const bool r_neg = zr.real() < -axis_tol(zr), r_pos = zr.real() > axis_tol(zr);
+      const bool l_neg = zl.real()<-axis_tol(zl), l_pos = zl.real()> axis_tol(zl);
+      const bool r_neg = zr.real()<-axis_tol(zr), r_pos = zr.real()> axis_tol(zr);
       // A complex pair crosses together: locate it once, on its member with Im > 0.
       const bool lower_member = zl.imag() < -axis_tol(zl) && zr.imag() < -axis_tol(zr);
-      if (((l_neg && r_pos) || (l_pos && r_neg)) && !lower_member) bisect(static_cast<int>(b), right);
+      if (((l_neg && r_pos) || (l_pos && r_neg)) && !lower_member)
+        bisect(static_cast<int>(b), right);
     }
     keep(std::move(right));
   }
@@ -234,7 +235,7 @@ class Engine {
     std::complex<double> lo_z = lo.d.values(b), hi_z = right.d.values(b);
     double f_lo = lo_z.real(), f_hi = hi_z.real();  // Illinois-scaled function values
     const bool start_negative = lo_z.real() < 0.0;
-    int side = 0;  // which end moved last: -1 lo, +1 hi
+    int side = 0;           // which end moved last: -1 lo, +1 hi
     double previous = 0.0;  // last trial point
     for (int it = 0; it < o_.max_bisections; ++it) {
       const double scale = std::max({std::abs(lo_p), std::abs(hi_p), 1.0});

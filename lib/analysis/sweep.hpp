@@ -9,7 +9,8 @@
 /// Usage:
 /// @code
 ///   auto a_of_k = [&](double k) { return static_feedback(plant, k * K, outs, ins).A(); };
-///   SweepResult r = sweep_eigenvalues(a_of_k, parse_sweep_range("gain=0:0.1:5", false, "--sweep").values());
+///   SweepResult r = sweep_eigenvalues(a_of_k, parse_sweep_range("gain=0:0.1:5", false,
+///   "--sweep").values());
 ///   // r.eigenvalues(point, branch), r.parameters[point], r.crossings
 /// @endcode
 
@@ -61,9 +62,9 @@ struct SweepOptions {
 
 /// A branch passing through the imaginary axis.
 struct Crossing {
-  int branch = 0;           ///< column of SweepResult::eigenvalues
-  double parameter = 0.0;   ///< where Re lambda = 0 (bracketing search, then linear interpolation)
-  double omega = 0.0;       ///< |Im lambda| at the crossing, rad/s
+  int branch = 0;          ///< column of SweepResult::eigenvalues
+  double parameter = 0.0;  ///< where Re lambda = 0 (bracketing search, then linear interpolation)
+  double omega = 0.0;      ///< |Im lambda| at the crossing, rad/s
   double frequency_hz() const;
   /// +1: Re lambda goes from < 0 to > 0 in the sweep direction (becomes unstable), -1: back.
   int direction = 0;

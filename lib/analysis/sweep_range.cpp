@@ -69,7 +69,8 @@ SweepRange parse_sweep_range(std::string_view text, bool logarithmic, std::strin
   if (eq != std::string_view::npos) {
     r.name = std::string(text.substr(0, eq));
     body = text.substr(eq + 1);
-    if (r.name.empty()) fail(what, text, "empty parameter name before '=' (expected NAME=START:STEP:STOP)");
+    if (r.name.empty())
+      fail(what, text, "empty parameter name before '=' (expected NAME=START:STEP:STOP)");
   } else if (!default_name.empty()) {
     r.name = std::string(default_name);
   } else {
@@ -77,8 +78,9 @@ SweepRange parse_sweep_range(std::string_view text, bool logarithmic, std::strin
   }
   const auto fields = split(body, ':');
   if (fields.size() != 3) {
-    fail(what, text, "expected START:STEP:STOP (three numbers separated by ':'), found " +
-                         std::to_string(fields.size()) + " field(s)");
+    fail(what, text,
+         "expected START:STEP:STOP (three numbers separated by ':'), found " +
+             std::to_string(fields.size()) + " field(s)");
   }
   r.start = parse_field(fields[0], "START", text, what);
   r.step = parse_field(fields[1], logarithmic ? "STEP (ratio)" : "STEP", text, what);
@@ -86,27 +88,31 @@ SweepRange parse_sweep_range(std::string_view text, bool logarithmic, std::strin
   if (!logarithmic) {
     if (r.step == 0.0) fail(what, text, "STEP is zero (expected a non-zero step towards STOP)");
     if (r.start != r.stop && (r.stop - r.start) * r.step < 0.0) {
-      fail(what, text, "STEP " + std::string(fields[1]) + " points away from STOP (expected a " +
-                           (r.stop > r.start ? "positive" : "negative") + " step)");
+      fail(what, text,
+           "STEP " + std::string(fields[1]) + " points away from STOP (expected a " +
+               (r.stop > r.start ? "positive" : "negative") + " step)");
     }
   } else {
     if (r.start == 0.0 || r.stop == 0.0 || (r.start < 0.0) != (r.stop < 0.0)) {
       fail(what, text, "a logarithmic range needs START and STOP non-zero and of the same sign");
     }
     if (r.step <= 0.0 || r.step == 1.0) {
-      fail(what, text, "with --log STEP is a ratio between successive values: expected > 0 and != 1, found " +
-                           std::string(fields[1]));
+      fail(what, text,
+           "with --log STEP is a ratio between successive values: expected > 0 and != 1, found " +
+               std::string(fields[1]));
     }
     if (r.start != r.stop && (std::abs(r.stop) > std::abs(r.start)) != (r.step > 1.0)) {
-      fail(what, text, "ratio " + std::string(fields[1]) + " moves away from STOP (expected a ratio " +
-                           (std::abs(r.stop) > std::abs(r.start) ? "> 1" : "< 1") + ")");
+      fail(what, text,
+           "ratio " + std::string(fields[1]) + " moves away from STOP (expected a ratio " +
+               (std::abs(r.stop) > std::abs(r.start) ? "> 1" : "< 1") + ")");
     }
   }
-  const double count = logarithmic ? std::log(r.stop / r.start) / std::log(r.step)
-                                   : (r.stop - r.start) / r.step;
+  const double count =
+      logarithmic ? std::log(r.stop / r.start) / std::log(r.step) : (r.stop - r.start) / r.step;
   if (count + 1.0 > static_cast<double>(max_points)) {
-    fail(what, text, "the range has " + std::to_string(static_cast<long long>(count + 1.0)) +
-                         " values, more than the limit of " + std::to_string(max_points));
+    fail(what, text,
+         "the range has " + std::to_string(static_cast<long long>(count + 1.0)) +
+             " values, more than the limit of " + std::to_string(max_points));
   }
   return r;
 }
@@ -115,15 +121,17 @@ std::vector<double> parse_point_count_range(std::string_view text, bool logarith
                                             std::string_view what) {
   const auto fields = split(text, ':');
   if (fields.size() != 3) {
-    fail(what, text, "expected START:STOP:N (three fields separated by ':'), found " +
-                         std::to_string(fields.size()) + " field(s)");
+    fail(what, text,
+         "expected START:STOP:N (three fields separated by ':'), found " +
+             std::to_string(fields.size()) + " field(s)");
   }
   const double a = parse_field(fields[0], "START", text, what);
   const double b = parse_field(fields[1], "STOP", text, what);
   const double nd = parse_field(fields[2], "N", text, what);
   if (nd < 2.0 || nd != std::floor(nd) || nd > 1e7) {
-    fail(what, text, "N must be an integer >= 2 (number of points, both ends included), found " +
-                         std::string(fields[2]));
+    fail(what, text,
+         "N must be an integer >= 2 (number of points, both ends included), found " +
+             std::string(fields[2]));
   }
   if (!(b > a)) fail(what, text, "STOP must be greater than START");
   if (logarithmic && a <= 0.0) fail(what, text, "logarithmic spacing needs START > 0");

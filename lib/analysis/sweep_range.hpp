@@ -15,7 +15,7 @@ namespace ase {
 /// Logarithmic: p_i = START FACTOR^i with FACTOR = STEP (a ratio, not a difference), same rule;
 /// START and STOP must be non-zero and of the same sign.
 struct SweepRange {
-  std::string name;   ///< parameter name ("gain", "V", ...)
+  std::string name;  ///< parameter name ("gain", "V", ...)
   double start = 0.0;
   double step = 0.0;  ///< difference (linear) or ratio (logarithmic)
   double stop = 0.0;

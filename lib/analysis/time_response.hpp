@@ -14,17 +14,19 @@ namespace ase {
 enum class InputShape {
   step,              ///< u = amplitude for t >= start (0 before)
   impulse,           ///< amplitude * delta(t - start): x jumps by B amplitude at t = start
-  one_minus_cosine,  ///< u = amplitude/2 (1 - cos(2 pi (t - start)/duration)) on [start, start + duration]
-  sine_sweep,        ///< u = amplitude sin(2 pi (f0 tau + (f1 - f0) tau^2 / (2 duration))), tau = t - start in [0, duration]
-  table,             ///< linear interpolation of (table_time, table_value); 0 outside the table
+  one_minus_cosine,  ///< u = amplitude/2 (1 - cos(2 pi (t - start)/duration)) on [start, start +
+                     ///< duration]
+  sine_sweep,  ///< u = amplitude sin(2 pi (f0 tau + (f1 - f0) tau^2 / (2 duration))), tau = t -
+               ///< start in [0, duration]
+  table,       ///< linear interpolation of (table_time, table_value); 0 outside the table
 };
 
 /// One input signal. For an impulse the start must lie on the grid (it is rounded to it).
 struct InputSignal {
   InputShape shape = InputShape::step;
   double amplitude = 1.0;
-  double start = 0.0;     ///< s
-  double duration = 1.0;  ///< s: length of the 1-cos pulse or of the sweep
+  double start = 0.0;                ///< s
+  double duration = 1.0;             ///< s: length of the 1-cos pulse or of the sweep
   double f0_hz = 0.1, f1_hz = 10.0;  ///< sweep start and end frequency, Hz
   std::vector<double> table_time, table_value;
 

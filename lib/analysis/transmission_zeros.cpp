@@ -11,13 +11,13 @@ extern "C" {
 void ab08nd_(const char* equil, const int* n, const int* m, const int* p, const double* a,
              const int* lda, const double* b, const int* ldb, const double* c, const int* ldc,
              const double* d, const int* ldd, int* nu, int* rank, int* dinfz, int* nkror,
-             int* nkrol, int* infz, int* kronr, int* kronl, double* af, const int* ldaf,
-             double* bf, const int* ldbf, const double* tol, int* iwork, double* dwork,
-             const int* ldwork, int* info, std::size_t equil_len);
+             int* nkrol, int* infz, int* kronr, int* kronl, double* af, const int* ldaf, double* bf,
+             const int* ldbf, const double* tol, int* iwork, double* dwork, const int* ldwork,
+             int* info, std::size_t equil_len);
 void dggev_(const char* jobvl, const char* jobvr, const int* n, double* a, const int* lda,
             double* b, const int* ldb, double* alphar, double* alphai, double* beta, double* vl,
-            const int* ldvl, double* vr, const int* ldvr, double* work, const int* lwork,
-            int* info, std::size_t jobvl_len, std::size_t jobvr_len);
+            const int* ldvl, double* vr, const int* ldvr, double* work, const int* lwork, int* info,
+            std::size_t jobvl_len, std::size_t jobvr_len);
 }
 
 namespace ase {
@@ -43,8 +43,10 @@ ComplexVector transmission_zeros(const Matrix& A, const Matrix& B, const Matrix&
   const int lda = n, ldb = n, ldc = std::max(1, p), ldd = std::max(1, p);
   const int ldaf = n + m, ldbf = n + p;
   Matrix af = Matrix::Zero(ldaf, n + std::min(p, m)), bf = Matrix::Zero(ldbf, n + m);
-  std::vector<int> infz(static_cast<std::size_t>(n) + 1), kronr(static_cast<std::size_t>(std::max(n, m)) + 2),
-      kronl(static_cast<std::size_t>(std::max(n, p)) + 2), iwork(static_cast<std::size_t>(std::max({m, p, 1})));
+  std::vector<int> infz(static_cast<std::size_t>(n) + 1),
+      kronr(static_cast<std::size_t>(std::max(n, m)) + 2),
+      kronl(static_cast<std::size_t>(std::max(n, p)) + 2),
+      iwork(static_cast<std::size_t>(std::max({m, p, 1})));
   int nu = 0, rank = 0, dinfz = 0, nkror = 0, nkrol = 0, info = 0;
   const double tol = 0.0;
   const char equil = 'S';

@@ -13,7 +13,8 @@ namespace ase {
 /// square system with invertible D these are the eigenvalues of A - B D^-1 C.
 /// Zeros are returned sorted by (Re, Im).
 /// @throws DimensionError on inconsistent sizes; NumericalError when dggev fails.
-ComplexVector transmission_zeros(const Matrix& A, const Matrix& B, const Matrix& C, const Matrix& D);
+ComplexVector transmission_zeros(const Matrix& A, const Matrix& B, const Matrix& C,
+                                 const Matrix& D);
 
 /// Zeros from the control inputs to the outputs of a model.
 ComplexVector transmission_zeros(const StateSpace& sys);

@@ -32,11 +32,13 @@ TEST(FrequencyResponse, EqualsDirectEvaluation) {
   const auto g = frequency_response(sys, in, out, omegas);
   ASSERT_EQ(g.size(), omegas.size());
   for (std::size_t k = 0; k < omegas.size(); ++k) {
-    const ComplexMatrix n = Matrix::Identity(12, 12).cast<cd>() * cd(0, omegas[k]) - sys.A().cast<cd>();
+    const ComplexMatrix n =
+        Matrix::Identity(12, 12).cast<cd>() * cd(0, omegas[k]) - sys.A().cast<cd>();
     Matrix BG(12, 3), DH(3, 3);
     BG << sys.B(), sys.G();
     DH << sys.D(), sys.H();
-    const ComplexMatrix ref = sys.C().cast<cd>() * n.partialPivLu().solve(BG.cast<cd>()) + DH.cast<cd>();
+    const ComplexMatrix ref =
+        sys.C().cast<cd>() * n.partialPivLu().solve(BG.cast<cd>()) + DH.cast<cd>();
     EXPECT_LT((g[k] - ref).norm(), 1e-11 * (1 + ref.norm())) << "omega " << omegas[k];
   }
   // A subset of columns in another order.
@@ -48,8 +50,8 @@ TEST(FrequencyResponse, EqualsDirectEvaluation) {
 TEST(FrequencyResponse, PoleOnAxisIsAnError) {
   Matrix A(2, 2);
   A << 0, 1, -4, 0;  // poles +-2i
-  const auto sys = StateSpace::without_disturbances(A, Matrix::Identity(2, 1), Matrix::Identity(1, 2),
-                                                    Matrix::Zero(1, 1));
+  const auto sys = StateSpace::without_disturbances(A, Matrix::Identity(2, 1),
+                                                    Matrix::Identity(1, 2), Matrix::Zero(1, 1));
   EXPECT_THROW(frequency_response(sys, {0}, {0}, {2.0}), NumericalError);
 }
 
@@ -104,7 +106,8 @@ TEST(TimeResponse, FirstOrderStepImpulseRamp) {
   imp.amplitude = 3.0;
   const auto i = simulate(sys, 0, imp, dt, 4.0);
   for (std::size_t k = 0; k < i.time.size(); ++k) {
-    EXPECT_NEAR(i.outputs(static_cast<Eigen::Index>(k), 0), 3.0 * b * std::exp(-a * i.time[k]), 1e-13);
+    EXPECT_NEAR(i.outputs(static_cast<Eigen::Index>(k), 0), 3.0 * b * std::exp(-a * i.time[k]),
+                1e-13);
   }
   // Ramp u = t from a table: exact under the first-order hold.
   InputSignal ramp;
@@ -131,7 +134,8 @@ TEST(TimeResponse, SecondOrderStep) {
   const double wd = wn * std::sqrt(1 - zeta * zeta), phi = std::acos(zeta);
   for (std::size_t k = 0; k < s.time.size(); ++k) {
     const double t = s.time[k];
-    const double ref = 1 - std::exp(-zeta * wn * t) / std::sqrt(1 - zeta * zeta) * std::sin(wd * t + phi);
+    const double ref =
+        1 - std::exp(-zeta * wn * t) / std::sqrt(1 - zeta * zeta) * std::sin(wd * t + phi);
     EXPECT_NEAR(s.outputs(static_cast<Eigen::Index>(k), 0), ref, 1e-12) << "t = " << t;
   }
 }

@@ -110,7 +110,8 @@ TEST(Sweep, BranchKeepsIdentityThroughCrossing) {
   const auto values = parse_sweep_range("p=0:0.07:2", false, "--sweep").values();
   SweepOptions options;
   options.threads = 2;
-  const SweepResult r = sweep_eigenvalues([&](double p) { return crossing_matrix(p, T); }, values, options);
+  const SweepResult r =
+      sweep_eigenvalues([&](double p) { return crossing_matrix(p, T); }, values, options);
   ASSERT_EQ(r.eigenvalues.cols(), 4);
   // Branch a (Im > 0) starts at -1.5 + 2i.
   int a = -1;
@@ -119,7 +120,8 @@ TEST(Sweep, BranchKeepsIdentityThroughCrossing) {
   ASSERT_GE(a, 0);
   for (std::size_t k = 0; k < r.parameters.size(); ++k) {
     const double p = r.parameters[k];
-    EXPECT_NEAR(std::abs(r.eigenvalues(static_cast<Eigen::Index>(k), a) - cd(p - 1.5, 2.0)), 0.0, 1e-8)
+    EXPECT_NEAR(std::abs(r.eigenvalues(static_cast<Eigen::Index>(k), a) - cd(p - 1.5, 2.0)), 0.0,
+                1e-8)
         << "p = " << p;
   }
   EXPECT_GT(r.parameters.size(), values.size());  // refined near the meeting point
@@ -243,7 +245,6 @@ TEST(RootLocus, OpenLoopZerosOfStaticLoop) {
   // Zeros do not depend on the gain's magnitude.
   EXPECT_EQ(transmission_zeros(ol).size(), transmission_zeros(plant).size());
 }
-
 
 TEST(RootLocus, DynamicControllerEqualsDirectClosedLoop) {
   // Controller x_c' = -a x_c + y1, u1 = c x_c, scaled by the loop gain k.

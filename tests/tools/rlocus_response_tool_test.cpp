@@ -16,8 +16,9 @@ std::string model() {
 
 TEST(RlocusTool, CsvColumnsAndCrossingSummary) {
   const auto out = temp_dir() / "locus.csv";
-  const auto r = run_tool("ase-rlocus", model() + " --sweep gain=0:0.05:1 --feedback 'vel2->force2' -o " +
-                                            out.string());
+  const auto r =
+      run_tool("ase-rlocus",
+               model() + " --sweep gain=0:0.05:1 --feedback 'vel2->force2' -o " + out.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string text = read_text(out);
   EXPECT_THAT(text, HasSubstr("\nparam,branch,real,imag,freq_hz,damping,dominant_states\n0,1,"));
@@ -44,7 +45,8 @@ TEST(ResponseTool, BodeAndStepColumns) {
   auto r = run_tool("ase-response", model() + " --bode --from force2 --to disp1 --freq 0.01:1:4");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_THAT(r.out, StartsWith("freq_hz,omega,magnitude,magnitude_db,phase_deg,real,imag\n0.01,"));
-  r = run_tool("ase-response", model() + " --time step --from force1 --to disp1 --dt 0.5 --t-end 1");
+  r = run_tool("ase-response",
+               model() + " --time step --from force1 --to disp1 --dt 0.5 --t-end 1");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_THAT(r.out, StartsWith("time,force1,disp1\n0,1,0\n0.5,1,"));
   r = run_tool("ase-response", model() + " --bode --from force2 --to disp1 --freq 1:0.1:10");
