@@ -20,7 +20,8 @@ int main(int argc, char** argv) {
       "lowest k when k = 0 is not tabulated) unless --no-exact-zero. Writes the fit (YAML) and,\n"
       "on request, the per-element report (--report) and data-vs-fit curves (--curves).\n"};
   app.name("ase-fit");
-  tool::setup_app(app, "ase-fit models/typical_section/typical_section_gaf.yaml --lags 4 -o fit.yaml");
+  tool::setup_app(app,
+                  "ase-fit models/typical_section/typical_section_gaf.yaml --lags 4 -o fit.yaml");
   std::string source, output, report, curves, method = "roger", rule = "roger";
   int num_lags = 4;
   std::vector<double> lag_roots, gust_roots, bounds;
@@ -29,8 +30,9 @@ int main(int argc, char** argv) {
   app.add_option("GAF_SOURCE", source, "GAF file (YAML: data, strip_theory or op4)")->required();
   app.add_option("--method", method, "roger (default) or minstate")
       ->check(CLI::IsMember({"roger", "minstate"}));
-  auto* lags_opt = app.add_option("--lags", num_lags, "number of lag roots placed by --lag-rule (default 4)")
-                       ->check(CLI::Range(0, 100));
+  auto* lags_opt =
+      app.add_option("--lags", num_lags, "number of lag roots placed by --lag-rule (default 4)")
+          ->check(CLI::Range(0, 100));
   app.add_option("--lag-roots", lag_roots, "lag roots b1,b2,... (> 0, in units of k)")
       ->delimiter(',')
       ->excludes(lags_opt);
@@ -39,15 +41,17 @@ int main(int argc, char** argv) {
   app.add_option("--gust-lag-roots", gust_roots, "separate lag roots of the gust columns")
       ->delimiter(',');
   app.add_flag("--optimize-lags", optimize, "optimize the lag roots (NLopt BOBYQA, bounded)");
-  app.add_option("--lag-bounds", bounds, "lower,upper bounds of optimized lags (default 0.01 k_max, 2 k_max)")
+  app.add_option("--lag-bounds", bounds,
+                 "lower,upper bounds of optimized lags (default 0.01 k_max, 2 k_max)")
       ->delimiter(',')
       ->expected(2);
   app.add_option("--exact-at", exact_at, "also match the data exactly at this tabulated k");
   app.add_flag("--no-a2", no_a2, "A2 = 0 (no apparent-mass term)");
   app.add_flag("--no-exact-zero", no_zero, "do not constrain the fit at k = 0");
   app.add_flag("--no-normalize", no_normalize, "do not weight elements by 1 / max |Q_ij|");
-  app.add_option("--mach", mach, "Mach number of the fit (interpolated between tables; required "
-                                 "when the source has several)");
+  app.add_option("--mach", mach,
+                 "Mach number of the fit (interpolated between tables; required "
+                 "when the source has several)");
   app.add_option("-o,--output", output, "fit file (YAML)")->required();
   app.add_option("--report", report, "per-element error CSV");
   app.add_option("--curves", curves, "data vs fit on a fine k grid, CSV");
@@ -83,8 +87,8 @@ int main(int argc, char** argv) {
       fit = r.fit;
       o = r.options;
       opt_note = "lag optimization: J " + format_double(r.initial_error) + " -> " +
-                 format_double(r.final_error) + " in " + std::to_string(r.evaluations) +
-                 " fits (" + r.status + ")";
+                 format_double(r.final_error) + " in " + std::to_string(r.evaluations) + " fits (" +
+                 r.status + ")";
     } else {
       fit = fit_rational(table, o);
     }

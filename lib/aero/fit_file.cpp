@@ -2,11 +2,11 @@
 
 #include <nlohmann/json.hpp>
 
+#include "aero/yaml_reader.hpp"
 #include "core/error.hpp"
 #include "io/atomic_file.hpp"
 #include "io/number_format.hpp"
 #include "io/yaml_model.hpp"
-#include "aero/yaml_reader.hpp"
 
 namespace ase {
 namespace {
@@ -29,7 +29,6 @@ json list_tree(const std::vector<double>& v) {
   for (double x : v) a.push_back(x);
   return a;
 }
-
 
 }  // namespace
 

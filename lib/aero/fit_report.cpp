@@ -69,8 +69,8 @@ void write_fit_report_csv(const FitReport& r, const std::filesystem::path& path)
   });
 }
 
-void write_fit_curves_csv(const GafTable& t, const RationalFit& f, const std::filesystem::path& path,
-                          int points) {
+void write_fit_curves_csv(const GafTable& t, const RationalFit& f,
+                          const std::filesystem::path& path, int points) {
   std::vector<std::pair<double, bool>> ks;
   for (double k : t.k) ks.emplace_back(k, true);
   const double k0 = t.k.front(), k1 = t.k.back();

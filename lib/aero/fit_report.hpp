@@ -15,9 +15,9 @@ namespace ase {
 struct ElementFitError {
   int row = 0, column = 0;  ///< 0-based
   std::string row_name, column_name;
-  double max_magnitude = 0.0;   ///< max_k |Q_ij(k)| (data)
-  double max_error = 0.0;       ///< max_k |fit - data|
-  double rms_error = 0.0;       ///< sqrt(mean_k |fit - data|^2)
+  double max_magnitude = 0.0;  ///< max_k |Q_ij(k)| (data)
+  double max_error = 0.0;      ///< max_k |fit - data|
+  double rms_error = 0.0;      ///< sqrt(mean_k |fit - data|^2)
   /// max_error / max(max_magnitude, floor * largest magnitude of the table), floor =
   /// FitOptions::normalization_floor (0 when the whole table is zero).
   double normalized_error = 0.0;
@@ -25,7 +25,7 @@ struct ElementFitError {
 
 struct FitReport {
   std::vector<ElementFitError> elements;  ///< column-major: all rows of column 0 first
-  double weighted_error = 0.0;     ///< J of weighted_fit_error
+  double weighted_error = 0.0;            ///< J of weighted_fit_error
   double max_normalized_error = 0.0;
   double rms_normalized_error = 0.0;  ///< RMS over elements of normalized_error
   int num_aero_states = 0;

@@ -1,6 +1,7 @@
 #include "aero/gaf_file.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <fstream>
 #include <map>
@@ -31,10 +32,11 @@ ReferenceLength reference_kind(const Reader& r, const std::string& ptr) {
 // Long-format CSV mach,k,row,column,re,im into a set with the given names.
 GafSet read_csv_data(const fs::path& csv, GafTable proto) {
   const auto t = aero_detail::read_csv_table(csv);
-  const auto cm = t.column("mach"), ck = t.column("k"), cr = t.column("row"), cc = t.column("column"),
-             cre = t.column("re"), cim = t.column("im");
+  const auto cm = t.column("mach"), ck = t.column("k"), cr = t.column("row"),
+             cc = t.column("column"), cre = t.column("re"), cim = t.column("im");
   std::map<std::string, int> row_of, col_of;
-  for (int i = 0; i < proto.num_modes(); ++i) row_of[proto.mode_names[static_cast<std::size_t>(i)]] = i;
+  for (int i = 0; i < proto.num_modes(); ++i)
+    row_of[proto.mode_names[static_cast<std::size_t>(i)]] = i;
   int j = 0;
   for (const auto* list : {&proto.mode_names, &proto.control_names, &proto.gust_names})
     for (const auto& n : *list) col_of[n] = j++;
@@ -57,9 +59,9 @@ GafSet read_csv_data(const fs::path& csv, GafTable proto) {
     tab.mach = mach;
     for (auto& [k, q] : by_k) {
       if (!q.allFinite())
-        throw InputError(csv.string() + ": Mach " + format_double(mach) + ", k " + format_double(k) +
-                         ": some elements missing (expected " + std::to_string(nm) + " x " +
-                         std::to_string(nc) + " rows per k)");
+        throw InputError(csv.string() + ": Mach " + format_double(mach) + ", k " +
+                         format_double(k) + ": some elements missing (expected " +
+                         std::to_string(nm) + " x " + std::to_string(nc) + " rows per k)");
       tab.k.push_back(k);
       tab.qhh.push_back(q.leftCols(nm));
       tab.qhc.push_back(q.middleCols(nm, proto.num_controls()));
@@ -105,7 +107,8 @@ std::vector<StripShape> read_shape_csv(const fs::path& csv, std::size_t ns) {
   std::vector<StripShape> out;
   for (std::size_t r = 0; r < t.rows.size(); ++r) {
     const std::string& name = t.text(r, cm);
-    auto it = std::find_if(out.begin(), out.end(), [&](const StripShape& s) { return s.name == name; });
+    auto it =
+        std::find_if(out.begin(), out.end(), [&](const StripShape& s) { return s.name == name; });
     if (it == out.end()) {
       out.push_back({name, std::vector<double>(ns, NAN), std::vector<double>(ns, NAN),
                      std::vector<double>(ns, 0.0)});
@@ -152,7 +155,8 @@ GafSet read_op4_source(const Reader& r, const fs::path& dir) {
   }
   if (pairs.empty()) r.fail("/op4", "expected bdf (MKAERO1 cards) or both mach and k lists");
   if (!(refc > 0.0))
-    r.fail("/op4/reference_chord", "no reference chord (AERO REFC in the deck, or reference_chord)");
+    r.fail("/op4/reference_chord",
+           "no reference chord (AERO REFC in the deck, or reference_chord)");
   const auto matrices = aero_detail::read_op4_matrices(op4, name);
   GafSet set = gaf_set_from_qhh_matrices(matrices, pairs, refc, op4.string());
   const auto names = r.names("/modes");
@@ -260,8 +264,8 @@ void write_gaf_set(const GafSet& set, const fs::path& yaml_path) {
           for (int i = 0; i < t.num_modes(); ++i)
             out << format_double(t.mach) << ',' << format_double(t.k[static_cast<std::size_t>(l)])
                 << ',' << t.mode_names[static_cast<std::size_t>(i)] << ','
-                << cols[static_cast<std::size_t>(j)] << ',' << format_double(q(i, j).real())
-                << ',' << format_double(q(i, j).imag()) << '\n';
+                << cols[static_cast<std::size_t>(j)] << ',' << format_double(q(i, j).real()) << ','
+                << format_double(q(i, j).imag()) << '\n';
       }
   });
   json t;
@@ -309,7 +313,8 @@ GafSet gaf_set_from_qhh_matrices(const std::vector<ComplexMatrix>& matrices,
     for (std::size_t n = 0; n < pairs.size(); ++n)
       if (pairs[n].mach == m) byk.emplace_back(pairs[n].k, &matrices[n]);
     // MKAERO1 cards may list k in any order; tables are increasing in k.
-    std::stable_sort(byk.begin(), byk.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    std::stable_sort(byk.begin(), byk.end(),
+                     [](const auto& a, const auto& b) { return a.first < b.first; });
     for (const auto& [kk, q] : byk) {
       if (q->rows() != q->cols())
         throw InputError(source + ": QHH at Mach " + format_double(m) + ", k " + format_double(kk) +
@@ -351,7 +356,7 @@ void collect_cards(const fs::path& file, std::vector<std::vector<std::string>>& 
     if (auto d = line.find('$'); d != std::string::npos) line.erase(d);
     if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
     std::string upper = line;
-    std::transform(upper.begin(), upper.end(), upper.begin(), ::toupper);
+    for (char& ch : upper) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
     if (upper.rfind("INCLUDE", 0) == 0) {
       const auto q1 = line.find('\''), q2 = line.rfind('\'');
       if (q1 == std::string::npos || q2 == q1)
@@ -368,7 +373,7 @@ void collect_cards(const fs::path& file, std::vector<std::vector<std::string>>& 
       c.resize(1 + 8 * ((c.size() - 1 + 7) / 8));
       c.insert(c.end(), f.begin() + 1, f.begin() + 9);
     } else {
-      std::transform(f[0].begin(), f[0].end(), f[0].begin(), ::toupper);
+      for (char& ch : f[0]) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
       f.resize(std::max<std::size_t>(f.size(), 10));
       cards.emplace_back(f.begin(), f.begin() + 9);
     }
@@ -397,7 +402,8 @@ NastranAeroCards read_nastran_aero_cards(const fs::path& bdf) {
         if (!c[i].empty() && parse_double(c[i], k)) ks.push_back(k);
       }
       if (machs.empty() || ks.empty())
-        throw InputError(bdf.string() + ": MKAERO1 card without Mach numbers or reduced frequencies");
+        throw InputError(bdf.string() +
+                         ": MKAERO1 card without Mach numbers or reduced frequencies");
       for (double m : machs) add(out.mach, m);
       for (double k : ks) add(out.k, k);
       const auto p = mkaero_pairs(machs, ks);

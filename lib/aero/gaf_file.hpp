@@ -56,6 +56,7 @@ GafSet gaf_set_from_qhh_matrices(const std::vector<ComplexMatrix>& matrices,
 
 /// Strip-theory model from the `strip_theory:` block of a GAF YAML file (exposed for models
 /// that build their own k lists).
-StripModel read_strip_model(const std::filesystem::path& yaml_path, std::vector<double>* k = nullptr);
+StripModel read_strip_model(const std::filesystem::path& yaml_path,
+                            std::vector<double>* k = nullptr);
 
 }  // namespace ase

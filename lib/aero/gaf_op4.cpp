@@ -22,8 +22,8 @@ std::vector<ComplexMatrix> read_op4_matrices(const std::filesystem::path& op4,
   if (out.empty()) {
     std::string found;
     for (const auto& n : names) found += (found.empty() ? "" : ", ") + n;
-    throw InputError(op4.string() + ": no matrix named '" + name + "' (found: " +
-                     (found.empty() ? "none" : found) + ")");
+    throw InputError(op4.string() + ": no matrix named '" + name +
+                     "' (found: " + (found.empty() ? "none" : found) + ")");
   }
   return out;
 }

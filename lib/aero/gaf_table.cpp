@@ -62,7 +62,8 @@ void GafTable::validate(const std::string& where) {
   const int nm = static_cast<int>(qhh.front().rows());
   if (qhh.front().cols() != nm)
     throw InputError(at + "Q_hh is " + std::to_string(nm) + " x " +
-                     std::to_string(qhh.front().cols()) + ", expected a square modes x modes matrix");
+                     std::to_string(qhh.front().cols()) +
+                     ", expected a square modes x modes matrix");
   if (qhc.empty()) qhc.assign(k.size(), ComplexMatrix(nm, 0));
   if (qhg.empty()) qhg.assign(k.size(), ComplexMatrix(nm, 0));
   if (qhc.size() != k.size() || qhg.size() != k.size())
@@ -73,14 +74,14 @@ void GafTable::validate(const std::string& where) {
     const std::string ki = " at k = " + format_double(k[i]);
     if (qhh[i].rows() != nm || qhh[i].cols() != nm)
       throw InputError(at + "Q_hh" + ki + " is " + std::to_string(qhh[i].rows()) + " x " +
-                       std::to_string(qhh[i].cols()) + ", expected " + std::to_string(nm) +
-                       " x " + std::to_string(nm));
+                       std::to_string(qhh[i].cols()) + ", expected " + std::to_string(nm) + " x " +
+                       std::to_string(nm));
     if (qhc[i].rows() != nm || qhc[i].cols() != nc)
-      throw InputError(at + "Q_hc" + ki + " has the wrong size, expected " +
-                       std::to_string(nm) + " x " + std::to_string(nc));
+      throw InputError(at + "Q_hc" + ki + " has the wrong size, expected " + std::to_string(nm) +
+                       " x " + std::to_string(nc));
     if (qhg[i].rows() != nm || qhg[i].cols() != ng)
-      throw InputError(at + "Q_hg" + ki + " has the wrong size, expected " +
-                       std::to_string(nm) + " x " + std::to_string(ng));
+      throw InputError(at + "Q_hg" + ki + " has the wrong size, expected " + std::to_string(nm) +
+                       " x " + std::to_string(ng));
     if (!qhh[i].allFinite() || !qhc[i].allFinite() || !qhg[i].allFinite())
       throw InputError(at + "non-finite GAF entry" + ki);
   }
@@ -102,8 +103,7 @@ void GafTable::validate(const std::string& where) {
 }
 
 ComplexMatrix GafTable::interpolate(double kk, GafInterpolation method) const {
-  if (!(kk >= k.front() - 1e-12 * std::max(1.0, k.front())) ||
-      !(kk <= k.back() * (1.0 + 1e-12)))
+  if (!(kk >= k.front() - 1e-12 * std::max(1.0, k.front())) || !(kk <= k.back() * (1.0 + 1e-12)))
     throw InputError("GAF table (Mach " + format_double(mach) + "): k = " + format_double(kk) +
                      " outside the tabulated range [" + format_double(k.front()) + ", " +
                      format_double(k.back()) + "]; GAFs are not extrapolated");
@@ -124,12 +124,12 @@ void GafSet::validate(const std::string& where) {
     const auto& f = tables.front();
     const std::string at = where + ": table at Mach " + format_double(t.mach);
     if (t.mach == tables[i - 1].mach) throw InputError(at + " appears twice");
-    if (t.k != f.k) throw InputError(at + " has a k list different from Mach " + format_double(f.mach));
+    if (t.k != f.k)
+      throw InputError(at + " has a k list different from Mach " + format_double(f.mach));
     if (t.mode_names != f.mode_names || t.control_names != f.control_names ||
         t.gust_names != f.gust_names)
       throw InputError(at + " has different mode, control or gust columns");
-    if (t.semichord() != f.semichord())
-      throw InputError(at + " has a different reference length");
+    if (t.semichord() != f.semichord()) throw InputError(at + " has a different reference length");
   }
 }
 

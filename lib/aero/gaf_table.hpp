@@ -59,8 +59,7 @@ struct GafTable {
 
   /// Semichord b (m) on which k is based.
   double semichord() const {
-    return reference_kind == ReferenceLength::semichord ? reference_length
-                                                        : 0.5 * reference_length;
+    return reference_kind == ReferenceLength::semichord ? reference_length : 0.5 * reference_length;
   }
   int num_modes() const { return static_cast<int>(mode_names.size()); }
   int num_controls() const { return static_cast<int>(control_names.size()); }

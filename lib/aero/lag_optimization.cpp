@@ -50,14 +50,22 @@ double objective(unsigned n, const double* x, double* grad, void* data) {
 
 std::string nlopt_status(nlopt_result r) {
   switch (r) {
-    case NLOPT_SUCCESS: return "success";
-    case NLOPT_STOPVAL_REACHED: return "stopval reached";
-    case NLOPT_FTOL_REACHED: return "relative tolerance reached";
-    case NLOPT_XTOL_REACHED: return "lag tolerance reached";
-    case NLOPT_MAXEVAL_REACHED: return "evaluation budget used";
-    case NLOPT_MAXTIME_REACHED: return "time budget used";
-    case NLOPT_ROUNDOFF_LIMITED: return "roundoff limited";
-    default: return "failure (" + std::to_string(static_cast<int>(r)) + ")";
+    case NLOPT_SUCCESS:
+      return "success";
+    case NLOPT_STOPVAL_REACHED:
+      return "stopval reached";
+    case NLOPT_FTOL_REACHED:
+      return "relative tolerance reached";
+    case NLOPT_XTOL_REACHED:
+      return "lag tolerance reached";
+    case NLOPT_MAXEVAL_REACHED:
+      return "evaluation budget used";
+    case NLOPT_MAXTIME_REACHED:
+      return "time budget used";
+    case NLOPT_ROUNDOFF_LIMITED:
+      return "roundoff limited";
+    default:
+      return "failure (" + std::to_string(static_cast<int>(r)) + ")";
   }
 }
 
@@ -74,8 +82,9 @@ LagOptimizationResult optimize_lags(const GafTable& table, const FitOptions& opt
   Problem pb;
   pb.table = &table;
   pb.options = options;
-  pb.options.lags = options.lags.empty() ? lag_roots_by_rule(options.lag_rule, options.num_lags, k_max)
-                                         : options.lags;
+  pb.options.lags = options.lags.empty()
+                        ? lag_roots_by_rule(options.lag_rule, options.num_lags, k_max)
+                        : options.lags;
   pb.num_motion = pb.options.lags.size();
   std::vector<double> x;
   for (double b : pb.options.lags) x.push_back(std::log(std::clamp(b, lo, hi)));

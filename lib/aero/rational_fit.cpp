@@ -37,7 +37,8 @@ void RationalFit::validate(const std::string& where) const {
                        std::to_string(cols));
     if (!a.allFinite()) throw InputError(at + name + " has non-finite entries");
   };
-  if (!(semichord > 0.0)) throw InputError(at + "semichord " + format_double(semichord) + ", expected > 0");
+  if (!(semichord > 0.0))
+    throw InputError(at + "semichord " + format_double(semichord) + ", expected > 0");
   check(A0, m, nc, "A0");
   check(A1, m, nc, "A1");
   check(A2, m, nc, "A2");
@@ -106,7 +107,8 @@ ComplexMatrix RationalFit::evaluate(std::complex<double> p) const {
     for (std::size_t i = 0; i < lags.size(); ++i)
       q.leftCols(nmc) += (p / (p + lags[i])) * lag_matrices[i].cast<std::complex<double>>();
     for (std::size_t i = 0; i < gust_lags.size(); ++i)
-      q.rightCols(ng) += (p / (p + gust_lags[i])) * gust_lag_matrices[i].cast<std::complex<double>>();
+      q.rightCols(ng) +=
+          (p / (p + gust_lags[i])) * gust_lag_matrices[i].cast<std::complex<double>>();
   } else {
     for (std::size_t i = 0; i < lags.size(); ++i) {
       const auto ii = static_cast<Eigen::Index>(i);

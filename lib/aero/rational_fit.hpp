@@ -36,19 +36,22 @@ struct FitOptions {
   /// Lag roots b_i (> 0, nondimensional like k). Empty: placed by `lag_rule` with `num_lags`.
   std::vector<double> lags;
   int num_lags = 4;
-  enum class LagRule { roger, karpel } lag_rule = LagRule::roger;  ///< k_max/i or 1.7 k_max (i/(n+1))^2
+  enum class LagRule {
+    roger,
+    karpel
+  } lag_rule = LagRule::roger;  ///< k_max/i or 1.7 k_max (i/(n+1))^2
   /// Separate lags for the gust columns (Roger only; ZAERO AEROLAG). Empty: same as `lags`.
   std::vector<double> gust_lags;
-  bool exact_at_zero = true;     ///< A0 (+ lag terms) equal Q(0) exactly (static aeroelasticity)
-  double exact_at_k = -1.0;      ///< > 0: fit also exact at this k (must be a table point)
-  bool use_a1 = true;            ///< false: A1 = 0 (e.g. R. T. Jones' form of C(k))
-  bool use_a2 = true;            ///< false: A2 = 0 (apparent-mass term dropped)
+  bool exact_at_zero = true;  ///< A0 (+ lag terms) equal Q(0) exactly (static aeroelasticity)
+  double exact_at_k = -1.0;   ///< > 0: fit also exact at this k (must be a table point)
+  bool use_a1 = true;         ///< false: A1 = 0 (e.g. R. T. Jones' form of C(k))
+  bool use_a2 = true;         ///< false: A2 = 0 (apparent-mass term dropped)
   /// Weight each element by 1 / max(max_k |Q_ij(k)|, normalization_floor * max_ijk |Q|): small
   /// elements count as much as large ones, but numerical noise (Nastran's 1e-17 entries of
   /// antisymmetric couplings) is not fitted as data.
   bool normalize_elements = true;
   double normalization_floor = 1e-3;
-  Matrix element_weights;        ///< modes x columns extra weights (empty: 1)
+  Matrix element_weights;                 ///< modes x columns extra weights (empty: 1)
   std::vector<double> frequency_weights;  ///< one per table k (empty: 1)
   /// Minimum state: iterations of the alternating D / E least squares and relative tolerance
   /// on the weighted error between iterations.

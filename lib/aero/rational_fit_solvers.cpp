@@ -23,8 +23,8 @@ struct Block {
 };
 
 struct Constraints {
-  bool zero = true;   // real part exact at the first k (k = 0 when tabulated)
-  int exact = -1;     // index of the extra exact k, or -1
+  bool zero = true;  // real part exact at the first k (k = 0 when tabulated)
+  int exact = -1;    // index of the extra exact k, or -1
   bool use_a1 = true;
   bool use_a2 = true;
   // Powers of p in the polynomial part: 0, then 1 and 2 when used.
@@ -83,8 +83,7 @@ std::vector<int> constraint_points(const Constraints& c) {
   throw InputError(std::string(method) + " fit is singular: " + std::to_string(unknowns) +
                    " unknowns (A0" + (c.use_a1 ? ", A1" : "") + (c.use_a2 ? ", A2" : "") + " and " +
                    std::to_string(lags) + " lag terms) from " + std::to_string(b.k.size()) +
-                   " reduced frequencies; expected at least " +
-                   std::to_string((unknowns + 2) / 2) +
+                   " reduced frequencies; expected at least " + std::to_string((unknowns + 2) / 2) +
                    " distinct k (k = 0 counts once) and distinct lag roots; add reduced "
                    "frequencies or use fewer lags");
 }
@@ -140,7 +139,8 @@ BlockFit roger_block(const Block& b, const std::vector<double>& lags, const Cons
   return f;
 }
 
-double block_error(const Block& b, const BlockFit& f, const std::vector<double>& lags, bool minstate) {
+double block_error(const Block& b, const BlockFit& f, const std::vector<double>& lags,
+                   bool minstate) {
   double J = 0.0;
   for (std::size_t l = 0; l < b.k.size(); ++l) {
     const std::complex<double> p{0.0, b.k[l]};
@@ -162,8 +162,8 @@ double block_error(const Block& b, const BlockFit& f, const std::vector<double>&
 // (E when solving D row by row, D^T when solving E column by column), solves for each line
 // (a row of Q, or a column of Q when transposed) the polynomial coefficients of its elements and
 // its own factor. Returns false on a singular solve.
-bool alternate(const Block& b, const std::vector<double>& lags, const Constraints& c,
-               bool solve_e, BlockFit& f) {
+bool alternate(const Block& b, const std::vector<double>& lags, const Constraints& c, bool solve_e,
+               BlockFit& f) {
   const int np = num_poly(c), na = static_cast<int>(lags.size());
   const int nk = static_cast<int>(b.k.size());
   const Eigen::Index lines = solve_e ? b.cols() : b.rows();
@@ -425,7 +425,8 @@ Prepared prepare(const GafTable& t, const FitOptions& o) {
   p.cons.use_a2 = o.use_a2;
   if (o.exact_at_k > 0.0) {
     for (int l = 0; l < t.num_k(); ++l)
-      if (std::abs(t.k[static_cast<std::size_t>(l)] - o.exact_at_k) <= 1e-9 * std::max(1.0, o.exact_at_k))
+      if (std::abs(t.k[static_cast<std::size_t>(l)] - o.exact_at_k) <=
+          1e-9 * std::max(1.0, o.exact_at_k))
         p.cons.exact = l;
     if (p.cons.exact < 0)
       throw InputError("exact-at k = " + format_double(o.exact_at_k) +
@@ -461,7 +462,8 @@ Prepared prepare(const GafTable& t, const FitOptions& o) {
                        std::to_string(nm) + " x " + std::to_string(nc));
     p.w_el = p.w_el.cwiseProduct(o.element_weights);
   }
-  p.w_freq = o.frequency_weights.empty() ? std::vector<double>(t.k.size(), 1.0) : o.frequency_weights;
+  p.w_freq =
+      o.frequency_weights.empty() ? std::vector<double>(t.k.size(), 1.0) : o.frequency_weights;
   if (p.w_freq.size() != t.k.size())
     throw InputError("frequency weights: found " + std::to_string(p.w_freq.size()) +
                      " values, expected one per tabulated k (" + std::to_string(t.k.size()) + ")");
@@ -508,7 +510,8 @@ RationalFit fit_rational(const GafTable& t, const FitOptions& o) {
     const BlockFit g = minstate_block(make_block(t, nmc, ng, p.w_el, p.w_freq), glags, p.cons, o);
     place(f.A0, m.A0, 0), place(f.A1, m.A1, 0), place(f.A2, m.A2, 0);
     place(f.A0, g.A0, nmc), place(f.A1, g.A1, nmc), place(f.A2, g.A2, nmc);
-    const auto na = static_cast<Eigen::Index>(p.lags.size()), nga = static_cast<Eigen::Index>(glags.size());
+    const auto na = static_cast<Eigen::Index>(p.lags.size()),
+               nga = static_cast<Eigen::Index>(glags.size());
     f.D = Matrix::Zero(nm, na + nga);
     f.D << m.D, g.D;
     f.E = Matrix::Zero(na + nga, nc);

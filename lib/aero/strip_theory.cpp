@@ -76,7 +76,8 @@ GafTable strip_theory_gaf(const StripModel& model, const std::vector<double>& k)
       const double kl = kk * st.section.semichord / bref;
       const Eigen::Matrix3cd T = theodorsen_section_matrix(kl, st.section);
       Eigen::MatrixXcd phi(3, nm), del(3, nc);
-      for (Eigen::Index j = 0; j < nm; ++j) phi.col(j) = shape_at(model.modes[static_cast<std::size_t>(j)], s);
+      for (Eigen::Index j = 0; j < nm; ++j)
+        phi.col(j) = shape_at(model.modes[static_cast<std::size_t>(j)], s);
       for (Eigen::Index j = 0; j < nc; ++j) {
         const auto& c = model.controls[static_cast<std::size_t>(j)];
         del.col(j) = Eigen::Vector3cd(0.0, 0.0, c.beta.empty() ? 0.0 : c.beta[s]);
@@ -84,7 +85,8 @@ GafTable strip_theory_gaf(const StripModel& model, const std::vector<double>& k)
       qhh += dy[s] * (phi.transpose() * T * phi);
       if (nc > 0) qhc += dy[s] * (phi.transpose() * T * del);
       if (ng > 0) {
-        const Complex phase = std::exp(Complex(0.0, -kk * (st.x_mid - model.gust_reference_x) / bref));
+        const Complex phase =
+            std::exp(Complex(0.0, -kk * (st.x_mid - model.gust_reference_x) / bref));
         const Eigen::Vector3cd g = sears_section_vector(kl, st.section) * phase;
         const Eigen::VectorXcd col = dy[s] * (phi.transpose() * g);
         for (Eigen::Index j = 0; j < ng; ++j) qhg.col(j) += col;

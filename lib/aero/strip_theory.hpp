@@ -23,10 +23,10 @@
 namespace ase {
 
 struct StripStation {
-  double y = 0.0;         ///< spanwise position (m)
+  double y = 0.0;  ///< spanwise position (m)
   SectionGeometry section;
-  double x_mid = 0.0;     ///< streamwise position of the midchord (m, x aft), for gust phase
-  double weight = -1.0;   ///< integration width dy (m); < 0: trapezoidal rule over the y
+  double x_mid = 0.0;    ///< streamwise position of the midchord (m, x aft), for gust phase
+  double weight = -1.0;  ///< integration width dy (m); < 0: trapezoidal rule over the y
 };
 
 struct StripShape {

@@ -59,8 +59,8 @@ FlapFunctions theodorsen_flap_functions(double c, double a) {
 Eigen::Matrix3cd theodorsen_section_matrix(double k, const SectionGeometry& g) {
   check_k(k, "Theodorsen section");
   if (!(g.semichord > 0.0) || !(g.hinge > -1.0))
-    throw InputError("Theodorsen section: semichord " + format_double(g.semichord) +
-                     " and hinge " + format_double(g.hinge) +
+    throw InputError("Theodorsen section: semichord " + format_double(g.semichord) + " and hinge " +
+                     format_double(g.hinge) +
                      ", expected b > 0 and hinge c > -1 (c >= 1: no flap)");
   // Theodorsen's equations (NACA 496; Bisplinghoff, Ashley & Halfman eq. 5-310) with plunge h
   // positive DOWN, evaluated with rho = 2 and V = 1 so that q = 1 and the forces are Q directly.
@@ -72,7 +72,8 @@ Eigen::Matrix3cd theodorsen_section_matrix(double k, const SectionGeometry& g) {
   const Complex C = theodorsen_function(k);
   // Columns: h (down), alpha, beta. Rows: L (up), M_alpha (nose up), M_beta (TE down).
   // Qc: the 3/4-chord downwash combination that multiplies C(k).
-  const Eigen::Vector3cd Qc(s, V + b * (0.5 - a) * s, (V / pi) * t.T10 + (b / (2.0 * pi)) * t.T11 * s);
+  const Eigen::Vector3cd Qc(s, V + b * (0.5 - a) * s,
+                            (V / pi) * t.T10 + (b / (2.0 * pi)) * t.T11 * s);
   const double nc = pi * rho * b * b;
   Eigen::Matrix3cd F;
   F(0, 0) = nc * s2;
@@ -88,7 +89,8 @@ Eigen::Matrix3cd theodorsen_section_matrix(double k, const SectionGeometry& g) {
                   (2.0 * b * b / pi) * t.T13 * s2);
   F(2, 2) = nc * (-(V / pi) * (V / pi) * (t.T5 - t.T4 * t.T10) +
                   (V * b / (2.0 * pi * pi)) * t.T4 * t.T11 * s + (b / pi) * (b / pi) * t.T3 * s2);
-  const Eigen::Vector3cd circ(2.0 * pi * rho * V * b * C, 2.0 * pi * rho * V * b * b * (a + 0.5) * C,
+  const Eigen::Vector3cd circ(2.0 * pi * rho * V * b * C,
+                              2.0 * pi * rho * V * b * b * (a + 0.5) * C,
                               -rho * V * b * b * t.T12 * C);
   F += circ * Qc.transpose();
   if (!flap) {

@@ -70,7 +70,8 @@ struct Reader {
       const std::string rp = ptr + "/" + std::to_string(i);
       const auto row = numbers(rp);
       if (static_cast<Eigen::Index>(row.size()) != cols)
-        fail(rp, "found " + std::to_string(row.size()) + " values, expected " + std::to_string(cols));
+        fail(rp,
+             "found " + std::to_string(row.size()) + " values, expected " + std::to_string(cols));
       for (Eigen::Index c = 0; c < cols; ++c) m(i, c) = row[static_cast<std::size_t>(c)];
     }
     return m;
@@ -80,10 +81,10 @@ struct Reader {
     const json& j = at(ptr);
     if (!j.is_array() || j.size() != n) fail(ptr, "expected " + std::to_string(n) + " matrices");
     std::vector<Matrix> v;
-    for (std::size_t i = 0; i < n; ++i) v.push_back(matrix(ptr + "/" + std::to_string(i), rows, cols));
+    for (std::size_t i = 0; i < n; ++i)
+      v.push_back(matrix(ptr + "/" + std::to_string(i), rows, cols));
     return v;
   }
 };
-
 
 }  // namespace ase::aero_detail

@@ -16,8 +16,8 @@ namespace fs = std::filesystem;
 
 GafTable typical_section() {
   std::vector<double> k;
-  const StripModel m = read_strip_model(
-      test::source_dir() / "models/typical_section/typical_section_gaf.yaml", &k);
+  const StripModel m =
+      read_strip_model(test::source_dir() / "models/typical_section/typical_section_gaf.yaml", &k);
   return strip_theory_gaf(m, k);
 }
 

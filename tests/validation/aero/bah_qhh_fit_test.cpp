@@ -14,9 +14,7 @@
 namespace ase {
 namespace {
 
-GafSet bah() {
-  return read_gaf_source(test::source_dir() / "models/bah_wing/bah_wing_gaf.yaml");
-}
+GafSet bah() { return read_gaf_source(test::source_dir() / "models/bah_wing/bah_wing_gaf.yaml"); }
 
 // The deck (bah_plane_qhh.bdf) defines Mach 0.0 and 0.2 at 15 k, REFC = 4.0 m (a chord:
 // b = 2 m). Nastran writes QHH card by card (Mach 0 at the first card's 8 k, Mach 0.2 at them,
@@ -81,7 +79,8 @@ TEST(BahWing, ErrorsForListsThatDoNotMatch) {
   {
     std::ofstream out(dir / "gaf.yaml");
     out << "asekit_gaf: 1\nop4:\n  file: " << src.string()
-        << "\n  mach: [0.0, 0.2]\n  k: [0.001, 0.05, 0.1, 0.2, 0.5, 1, 1.2, 1.5, 2, 3, 4, 5, 6, 7]\n"
+        << "\n  mach: [0.0, 0.2]\n  k: [0.001, 0.05, 0.1, 0.2, 0.5, 1, 1.2, 1.5, 2, 3, 4, 5, 6, "
+           "7]\n"
            "  reference_chord: 4.0\n";
   }
   try {

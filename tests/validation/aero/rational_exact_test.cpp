@@ -33,7 +33,9 @@ std::vector<double> k_grid() { return {0.0, 0.05, 0.1, 0.2, 0.3, 0.5, 0.7, 1.0, 
 TEST(RationalFitValidation, RogerRecoversSyntheticRogerData) {
   std::mt19937 gen(7);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
-  auto rnd = [&](int r, int c) { return Matrix(Matrix::NullaryExpr(r, c, [&]() { return u(gen); })); };
+  auto rnd = [&](int r, int c) {
+    return Matrix(Matrix::NullaryExpr(r, c, [&]() { return u(gen); }));
+  };
   RationalFit truth;
   truth.semichord = 0.5;
   truth.mode_names = {"bend", "twist", "third"};
@@ -61,7 +63,9 @@ TEST(RationalFitValidation, RogerRecoversSyntheticRogerData) {
 TEST(RationalFitValidation, MinimumStateRecoversSyntheticMinimumStateData) {
   std::mt19937 gen(11);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
-  auto rnd = [&](int r, int c) { return Matrix(Matrix::NullaryExpr(r, c, [&]() { return u(gen); })); };
+  auto rnd = [&](int r, int c) {
+    return Matrix(Matrix::NullaryExpr(r, c, [&]() { return u(gen); }));
+  };
   RationalFit truth;
   truth.method = FitMethod::minimum_state;
   truth.mode_names = {"m1", "m2", "m3", "m4"};
@@ -100,10 +104,10 @@ TEST(RationalFitValidation, LagRealizationEqualsRogerSum) {
   ASSERT_EQ(r.R.rows(), f.num_aero_states());
   const std::complex<double> p{0.13, 0.8};
   const int na = f.num_aero_states();
-  const ComplexMatrix ss = r.D.cast<std::complex<double>>() *
-                           (p * ComplexMatrix::Identity(na, na) - r.R.cast<std::complex<double>>())
-                               .inverse() *
-                           r.E.cast<std::complex<double>>() * p;
+  const ComplexMatrix ss =
+      r.D.cast<std::complex<double>>() *
+      (p * ComplexMatrix::Identity(na, na) - r.R.cast<std::complex<double>>()).inverse() *
+      r.E.cast<std::complex<double>>() * p;
   EXPECT_LT((ss - f.evaluate(p)).cwiseAbs().maxCoeff(), 1e-13);
 }
 

@@ -29,7 +29,8 @@ TEST(TheodorsenValidation, SpotValuesAndLimits) {
 TEST(TheodorsenValidation, SearsLimits) {
   EXPECT_NEAR(std::abs(sears_function(0.0) - 1.0), 0.0, 1e-14);
   const double k = 200.0;
-  const Complex asym = std::exp(Complex(0.0, k - std::numbers::pi / 4)) / std::sqrt(2 * std::numbers::pi * k);
+  const Complex asym =
+      std::exp(Complex(0.0, k - std::numbers::pi / 4)) / std::sqrt(2 * std::numbers::pi * k);
   EXPECT_NEAR(std::abs(sears_function(k) - asym), 0.0, 2e-3 * std::abs(asym));
 }
 
