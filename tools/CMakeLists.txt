@@ -1,5 +1,5 @@
 # One thin main per tool: parse, call the library, write files. Binaries land in build/bin/.
-add_library(asekit_toolsupport STATIC support/tool_main.cpp)
+add_library(asekit_toolsupport STATIC support/tool_main.cpp support/operating_overrides.cpp)
 target_include_directories(asekit_toolsupport PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)
 target_link_libraries(asekit_toolsupport PUBLIC asekit_io CLI11::CLI11)
 configure_file(support/version.hpp.in ${PROJECT_BINARY_DIR}/generated/ase_version.hpp @ONLY)
@@ -14,7 +14,11 @@ foreach(_tool_line IN ITEMS
     "ase-periodic|asekit_io;asekit_periodic"
     "ase-rlocus|asekit_io;asekit_analysis"
     "ase-response|asekit_io;asekit_analysis"
-    "ase-reduce|asekit_io;asekit_reduce")
+    "ase-reduce|asekit_io;asekit_reduce"
+    "ase-trim|asekit_io;asekit_rotor"
+    "ase-simulate|asekit_io;asekit_rotor"
+    "ase-linearize|asekit_io;asekit_rotor"
+    "ase-flutter|asekit_io;asekit_aeroelastic")
   string(REPLACE "|" ";" _parts "${_tool_line}")
   list(POP_FRONT _parts _name)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${_name}.cpp)

@@ -65,7 +65,7 @@ struct RotorParameters {
   double rotor_speed = 30.0;       ///< Omega, rad/s
   double advance_ratio = 0.0;      ///< mu
   double inflow_ratio = 0.0;       ///< lambda (total, positive down through the disk)
-  double shaft_angle = 0.0;        ///< alpha_s, rad, positive tilted aft (momentum inflow only)
+  double shaft_angle = 0.0;        ///< alpha_s, rad, positive tilted forward (the freestream then flows down through the disk); momentum inflow only
   // Hub support (ground resonance): in-plane translations with springs and dampers
   bool hub = false;
   double hub_mass = 0.0;           ///< kg, effective in x and y

@@ -1,0 +1,228 @@
+#include "rotor/rotor_file.hpp"
+
+#include <cmath>
+
+#include "core/error.hpp"
+#include "io/number_format.hpp"
+#include "io/yaml_model.hpp"
+
+namespace ase {
+
+namespace fs = std::filesystem;
+using json = nlohmann::json;
+
+namespace {
+
+struct Reader {
+  const YamlTree& t;
+  fs::path file;
+
+  [[noreturn]] void fail(const std::string& pointer, const std::string& what) const {
+    const std::string where = t.locate(pointer);
+    throw InputError(file.string() + ": " + (where.empty() ? "" : where + ": ") + "'" +
+                     (pointer.empty() ? std::string("top level") : pointer.substr(1)) + "': " + what);
+  }
+  const json* find(const std::string& pointer) const {
+    const json::json_pointer p(pointer);
+    return t.tree.contains(p) ? &t.tree.at(p) : nullptr;
+  }
+  double number(const std::string& pointer, double fallback) const {
+    const json* n = find(pointer);
+    if (!n) return fallback;
+    double v;
+    if (!n->is_string() || !parse_double(n->get<std::string>(), v) || !std::isfinite(v))
+      fail(pointer, "found " + n->dump() + ", expected a number");
+    return v;
+  }
+  int integer(const std::string& pointer, int fallback) const {
+    const double v = number(pointer, fallback);
+    if (v != std::floor(v)) fail(pointer, "found " + format_double(v) + ", expected a whole number");
+    return static_cast<int>(v);
+  }
+  std::string text(const std::string& pointer, const std::string& fallback) const {
+    const json* n = find(pointer);
+    if (!n) return fallback;
+    if (!n->is_string()) fail(pointer, "found " + n->dump() + ", expected text");
+    return n->get<std::string>();
+  }
+  bool boolean(const std::string& pointer, bool fallback) const {
+    const std::string s = text(pointer, fallback ? "true" : "false");
+    if (s == "true" || s == "yes") return true;
+    if (s == "false" || s == "no") return false;
+    fail(pointer, "found '" + s + "', expected true or false");
+  }
+};
+
+void check_keys(const Reader& r, const std::string& pointer, const std::vector<std::string>& known) {
+  const json* n = r.find(pointer);
+  if (!n) return;
+  if (!n->is_object()) r.fail(pointer, "expected a mapping");
+  for (const auto& [k, v] : n->items()) {
+    (void)v;
+    bool ok = false;
+    for (const auto& name : known) ok = ok || name == k;
+    if (!ok) {
+      std::string list;
+      for (const auto& name : known) list += (list.empty() ? "" : ", ") + name;
+      r.fail(pointer + "/" + k, "unknown key; expected one of " + list);
+    }
+  }
+}
+
+}  // namespace
+
+bool is_rotor_file(const fs::path& path) {
+  const auto ext = path.extension().string();
+  if (ext != ".yaml" && ext != ".yml") return false;
+  const YamlTree t = load_yaml_tree(path);
+  return t.tree.is_object() && t.tree.contains("kind") && t.tree["kind"] == "rotor";
+}
+
+RotorSpec read_rotor_spec(const fs::path& path) {
+  const YamlTree t = load_yaml_tree(path);
+  const Reader r{t, path};
+  if (!t.tree.is_object() || r.text("/kind", "") != "rotor") r.fail("/kind", "expected 'kind: rotor'");
+  check_keys(r, "", {"asekit", "kind", "name", "description", "rotor", "operating_point", "controls", "trim",
+                     "linearize"});
+  check_keys(r, "/rotor", {"num_blades", "radius", "hinge_offset", "blade_mass_per_length", "flap_spring",
+                           "flap_damper", "lag", "lag_spring", "lag_damper", "chord", "lift_slope",
+                           "profile_drag", "twist", "tip_loss", "aero", "quadrature_points", "hub"});
+  check_keys(r, "/rotor/hub", {"mass", "spring_x", "spring_y", "damper_x", "damper_y"});
+  check_keys(r, "/operating_point", {"rotor_speed", "advance_ratio", "inflow_ratio", "inflow", "shaft_angle",
+                                     "air_density"});
+  check_keys(r, "/controls", {"theta0", "theta1c", "theta1s"});
+  check_keys(r, "/trim", {"variables", "targets", "steps_per_rev", "max_iterations", "tolerance"});
+  check_keys(r, "/linearize", {"azimuths"});
+  RotorSpec s;
+  s.source = path;
+  s.name = r.text("/name", path.stem().string());
+  RotorParameters& p = s.rotor;
+  p.num_blades = r.integer("/rotor/num_blades", p.num_blades);
+  p.radius = r.number("/rotor/radius", p.radius);
+  p.hinge_offset = r.number("/rotor/hinge_offset", p.hinge_offset);
+  p.blade_mass_per_length = r.number("/rotor/blade_mass_per_length", p.blade_mass_per_length);
+  p.flap_spring = r.number("/rotor/flap_spring", p.flap_spring);
+  p.flap_damper = r.number("/rotor/flap_damper", p.flap_damper);
+  p.lag = r.boolean("/rotor/lag", p.lag);
+  p.lag_spring = r.number("/rotor/lag_spring", p.lag_spring);
+  p.lag_damper = r.number("/rotor/lag_damper", p.lag_damper);
+  p.chord = r.number("/rotor/chord", p.chord);
+  p.lift_slope = r.number("/rotor/lift_slope", p.lift_slope);
+  p.profile_drag = r.number("/rotor/profile_drag", p.profile_drag);
+  p.twist = r.number("/rotor/twist", p.twist);
+  p.tip_loss = r.number("/rotor/tip_loss", p.tip_loss);
+  p.quadrature_points = r.integer("/rotor/quadrature_points", p.quadrature_points);
+  const std::string aero = r.text("/rotor/aero", "linear");
+  if (aero == "linear")
+    p.aero = BladeAero::linear;
+  else if (aero == "nonlinear")
+    p.aero = BladeAero::nonlinear;
+  else
+    r.fail("/rotor/aero", "found '" + aero + "', expected linear or nonlinear");
+  if (r.find("/rotor/hub")) {
+    p.hub = true;
+    p.hub_mass = r.number("/rotor/hub/mass", 0.0);
+    p.hub_spring_x = r.number("/rotor/hub/spring_x", 0.0);
+    p.hub_spring_y = r.number("/rotor/hub/spring_y", p.hub_spring_x);
+    p.hub_damper_x = r.number("/rotor/hub/damper_x", 0.0);
+    p.hub_damper_y = r.number("/rotor/hub/damper_y", p.hub_damper_x);
+  }
+  p.rotor_speed = r.number("/operating_point/rotor_speed", p.rotor_speed);
+  p.advance_ratio = r.number("/operating_point/advance_ratio", p.advance_ratio);
+  p.inflow_ratio = r.number("/operating_point/inflow_ratio", p.inflow_ratio);
+  p.shaft_angle = r.number("/operating_point/shaft_angle", p.shaft_angle);
+  p.air_density = r.number("/operating_point/air_density", p.air_density);
+  const std::string inflow = r.text("/operating_point/inflow", "given");
+  if (inflow == "given")
+    s.inflow = InflowModel::given;
+  else if (inflow == "momentum")
+    s.inflow = InflowModel::momentum;
+  else
+    r.fail("/operating_point/inflow", "found '" + inflow + "', expected given or momentum");
+  s.controls << r.number("/controls/theta0", 0.0), r.number("/controls/theta1c", 0.0),
+      r.number("/controls/theta1s", 0.0);
+  if (const json* v = r.find("/trim/variables")) {
+    if (!v->is_array()) r.fail("/trim/variables", "expected a list of input names");
+    for (size_t i = 0; i < v->size(); ++i) s.trim_variables.push_back(r.text("/trim/variables/" + std::to_string(i), ""));
+  }
+  if (const json* v = r.find("/trim/targets")) {
+    if (!v->is_object()) r.fail("/trim/targets", "expected a mapping output: value");
+    for (const auto& [k, val] : v->items()) {
+      (void)val;
+      s.trim_targets.push_back({k, r.number("/trim/targets/" + k, 0.0)});
+    }
+  }
+  s.trim_options.steps_per_rev = r.integer("/trim/steps_per_rev", s.trim_options.steps_per_rev);
+  s.trim_options.max_iterations = r.integer("/trim/max_iterations", s.trim_options.max_iterations);
+  s.trim_options.tolerance = r.number("/trim/tolerance", s.trim_options.tolerance);
+  s.azimuths = r.integer("/linearize/azimuths", s.azimuths);
+  try {
+    p.validate();
+    RotorModel probe(p);
+    for (const auto& v : s.trim_variables) require_signal(probe.inputs(), v, "trim variable (input)");
+    for (const auto& tt : s.trim_targets) require_signal(probe.outputs(), tt.output, "trim target (output)");
+  } catch (const InputError& e) {
+    throw InputError(path.string() + ": " + e.what());
+  }
+  if (s.trim_variables.size() != s.trim_targets.size())
+    r.fail("/trim", std::to_string(s.trim_variables.size()) + " variables for " +
+                        std::to_string(s.trim_targets.size()) + " targets; they must be as many");
+  return s;
+}
+
+void apply_override(RotorSpec& s, const std::string& name, double v) {
+  RotorParameters& p = s.rotor;
+  if (name == "rotor_speed") p.rotor_speed = v;
+  else if (name == "advance_ratio") p.advance_ratio = v;
+  else if (name == "inflow_ratio") p.inflow_ratio = v;
+  else if (name == "shaft_angle") p.shaft_angle = v;
+  else if (name == "air_density" || name == "rho") p.air_density = v;
+  else if (name == "theta0") s.controls(0) = v;
+  else if (name == "theta1c") s.controls(1) = v;
+  else if (name == "theta1s") s.controls(2) = v;
+  else if (name == "azimuths") s.azimuths = static_cast<int>(v);
+  else
+    throw InputError("--at: unknown parameter '" + name +
+                     "'; a rotor model takes rotor_speed, advance_ratio, inflow_ratio, shaft_angle, "
+                     "air_density, theta0, theta1c, theta1s, azimuths");
+  p.validate();
+}
+
+RotorTrim trim_rotor(const RotorSpec& spec) {
+  RotorTrim out;
+  out.rotor = spec.rotor;
+  Vector x_guess;
+  Vector u = spec.controls;
+  // A start away from zero inflow (the momentum equation divides by sqrt(mu^2 + lambda^2)).
+  if (spec.inflow == InflowModel::momentum && out.rotor.inflow_ratio <= 0.0) out.rotor.inflow_ratio = 0.05;
+  for (int it = 0; it < 60; ++it) {
+    RotorModel model(out.rotor);
+    out.trim = trim_periodic(model, u, Vector::Zero(3), spec.trim_variables, spec.trim_targets,
+                             spec.trim_options, x_guess);
+    out.inflow_iterations = it + 1;
+    out.newton_iterations += static_cast<int>(out.trim.history.size()) - 1;
+    if (spec.inflow != InflowModel::momentum || !out.trim.converged) return out;
+    // Momentum theory with Glauert's forward-flight form; CT is the trimmed period average.
+    Vector y;
+    double CT = 0.0;
+    const int ct = find_signal(model.outputs(), "CT");
+    for (size_t k = 0; k < out.trim.orbit.size(); ++k) {
+      model.evaluate(model.period() * static_cast<double>(k) / static_cast<double>(out.trim.orbit.size()),
+                     out.trim.orbit[k], out.trim.u, Vector::Zero(3), nullptr, &y);
+      CT += y(ct) / static_cast<double>(out.trim.orbit.size());
+    }
+    const double mu = out.rotor.advance_ratio, lam = out.rotor.inflow_ratio;
+    const double target = mu * std::tan(out.rotor.shaft_angle) + CT / (2.0 * std::sqrt(mu * mu + lam * lam + 1e-300));
+    const double next = 0.5 * (lam + target);  // relaxed fixed point: converges for hover and forward flight
+    if (std::abs(next - lam) < 1e-11 * std::max(1.0, std::abs(lam))) return out;
+    out.rotor.inflow_ratio = next;
+    x_guess = out.trim.x0;
+    u = out.trim.u;
+  }
+  out.trim.converged = false;
+  out.trim.message = "momentum inflow did not converge in 60 iterations (lambda = " +
+                     std::to_string(out.rotor.inflow_ratio) + ")";
+  return out;
+}
+
+}  // namespace ase

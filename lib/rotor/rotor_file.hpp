@@ -1,0 +1,56 @@
+#pragma once
+/// @file
+/// Rotor model files (YAML, `kind: rotor`; docs/rotor.md): the rotor parameters, the operating
+/// condition, the controls, and the trim and linearization settings. Errors give file, line and
+/// column.
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "rotor/rotor_model.hpp"
+#include "rotor/trim.hpp"
+
+namespace ase {
+
+/// How the uniform inflow is set.
+enum class InflowModel {
+  given,     ///< lambda from the file (operating_point.inflow_ratio)
+  momentum,  ///< lambda = mu tan(alpha_s) + CT / (2 sqrt(mu^2 + lambda^2)), solved with the trim
+};
+
+struct RotorSpec {
+  std::string name;
+  RotorParameters rotor;
+  InflowModel inflow = InflowModel::given;
+  Vector controls = Vector::Zero(3);  ///< theta0, theta1c, theta1s (initial or fixed), rad
+  std::vector<std::string> trim_variables;
+  std::vector<TrimTarget> trim_targets;
+  TrimOptions trim_options;
+  int azimuths = 36;  ///< linearization stations per revolution
+  std::filesystem::path source;
+};
+
+/// Reads a rotor model file. Throws InputError naming the file, line and key.
+RotorSpec read_rotor_spec(const std::filesystem::path& path);
+
+/// True when the YAML file declares `kind: rotor`.
+bool is_rotor_file(const std::filesystem::path& path);
+
+/// Applies `name=value` overrides (rotor_speed, advance_ratio, inflow_ratio, shaft_angle,
+/// theta0, theta1c, theta1s, air_density, azimuths); throws InputError for unknown names.
+void apply_override(RotorSpec& spec, const std::string& name, double value);
+
+/// Result of trimming a rotor, with the inflow found (momentum) and the model at trim.
+struct RotorTrim {
+  TrimResult trim;
+  RotorParameters rotor;  ///< parameters at trim (inflow ratio set)
+  int inflow_iterations = 0;
+  int newton_iterations = 0;  ///< over all inflow iterations
+};
+
+/// Trims the rotor: periodic trim of the controls to the targets, wrapped in a fixed-point
+/// iteration on the momentum inflow when InflowModel::momentum.
+RotorTrim trim_rotor(const RotorSpec& spec);
+
+}  // namespace ase

@@ -1,0 +1,50 @@
+// ase-linearize: trims a model and writes its linearization. For a rotor model this is the
+// periodic A(psi), B(psi), Gamma(psi), C(psi), D(psi) at N azimuth stations of the trim orbit,
+// with every signal tagged (frame, blade, derivative order) for ase-periodic.
+#include <iostream>
+
+#include "core/error.hpp"
+#include "core/linearize.hpp"
+#include "io/model_file.hpp"
+#include "rotor/rotor_file.hpp"
+#include "support/operating_overrides.hpp"
+#include "support/tool_main.hpp"
+
+int main(int argc, char** argv) {
+  using namespace ase;
+  CLI::App app{"Linearizes a model about its trim. Rotor models (kind: rotor) give a periodic\n"
+               "state-space model sampled at --azimuths stations of the trimmed orbit."};
+  app.name("ase-linearize");
+  tool::setup_app(app, "ase-linearize models/rotor_forward_flight/rotor.yaml --azimuths 36 -o periodic.mat");
+  std::string model_path, at, output;
+  int azimuths = 0;
+  bool fd = false;
+  app.add_option("MODEL", model_path, "model file")->required();
+  app.add_option("--azimuths", azimuths, "azimuth stations per revolution (default: the model file's)")
+      ->check(CLI::Range(2, 100000));
+  app.add_option("--at", at, "operating-point overrides, e.g. rotor_speed=30,advance_ratio=0.3,theta0=0.1");
+  app.add_flag("--finite-differences", fd, "central finite differences instead of exact AutoDiff Jacobians");
+  app.add_option("-o,--output", output, "file to write (format by extension: .mat, .yaml, .json, ...)")->required();
+  return tool::run(app, argc, argv, [&] {
+    if (!is_rotor_file(model_path))
+      throw InputError(model_path + ": not a model that ase-linearize can linearize (expected a YAML file with "
+                                    "'kind: rotor')");
+    RotorSpec spec = read_rotor_spec(model_path);
+    for (const auto& [k, v] : tool::parse_overrides(at)) apply_override(spec, k, v);
+    if (azimuths > 0) spec.azimuths = azimuths;
+    if (spec.trim_options.steps_per_rev % spec.azimuths != 0)
+      spec.trim_options.steps_per_rev = spec.azimuths * ((spec.trim_options.steps_per_rev + spec.azimuths - 1) / spec.azimuths);
+    spec.trim_options.azimuth_stations = spec.azimuths;
+    const RotorTrim rt = trim_rotor(spec);
+    if (!rt.trim.converged) throw NumericalError(model_path + ": " + rt.trim.message);
+    const RotorModel model(rt.rotor);
+    LinearizationOptions lo;
+    lo.finite_differences = fd;
+    PeriodicStateSpace lin = linearize_periodic(model, rt.trim.orbit, rt.trim.u, Vector::Zero(3), lo);
+    write_model(lin, output);
+    std::cout << "ase-linearize: " << spec.name << " trimmed and linearized at " << spec.azimuths
+              << " azimuths: " << lin.reference().num_states() << " states, " << lin.reference().num_inputs()
+              << " inputs, " << lin.reference().num_disturbances() << " disturbances, "
+              << lin.reference().num_outputs() << " outputs -> " << output << "\n";
+  });
+}

@@ -1,0 +1,14 @@
+#pragma once
+/// @file
+/// Parsing of `--at name=value,name=value` operating-point overrides shared by the tools.
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace ase::tool {
+
+/// Splits "V=120,rho=1.225" into (name, value) pairs; throws InputError naming the bad item.
+std::vector<std::pair<std::string, double>> parse_overrides(const std::string& text);
+
+}  // namespace ase::tool
