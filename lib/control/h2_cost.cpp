@@ -1,0 +1,79 @@
+#include "control/h2_cost.hpp"
+
+#include "core/error.hpp"
+#include "linalg/lyapunov.hpp"
+
+#include <limits>
+
+namespace ase::control {
+
+namespace {
+void expect(const Eigen::MatrixXd& M, Eigen::Index r, Eigen::Index c, const std::string& what,
+            const std::string& plant) {
+  if (M.rows() != r || M.cols() != c)
+    throw DimensionError("H2 plant '" + plant + "': " + what + " is " + std::to_string(M.rows()) +
+                         "x" + std::to_string(M.cols()) + ", expected " + std::to_string(r) + "x" +
+                         std::to_string(c));
+}
+}  // namespace
+
+void H2Plant::check() const {
+  const auto nx = A.rows(), nu = B.cols(), ny = C.rows(), nw = G.cols(), nz = Cz.rows();
+  expect(A, nx, nx, "A", name);
+  expect(B, nx, nu, "B", name);
+  expect(C, ny, nx, "C", name);
+  expect(G, nx, nw, "G", name);
+  expect(W, nw, nw, "W", name);
+  expect(Cz, nz, nx, "Cz", name);
+  expect(Dz, nz, nu, "Dz", name);
+  expect(Wz, nz, nz, "Wz", name);
+}
+
+H2Plant lq_plant(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::MatrixXd& Q,
+                 const Eigen::MatrixXd& R, const Eigen::MatrixXd& X0) {
+  const auto nx = A.rows(), nu = B.cols();
+  H2Plant p;
+  p.name = "lq";
+  p.A = A;
+  p.B = B;
+  p.C = Eigen::MatrixXd::Identity(nx, nx);
+  p.G = Eigen::MatrixXd::Identity(nx, nx);
+  p.W = X0;
+  p.Cz = Eigen::MatrixXd::Zero(nx + nu, nx);
+  p.Cz.topRows(nx).setIdentity();
+  p.Dz = Eigen::MatrixXd::Zero(nx + nu, nu);
+  p.Dz.bottomRows(nu).setIdentity();
+  p.Wz = Eigen::MatrixXd::Zero(nx + nu, nx + nu);
+  p.Wz.topLeftCorner(nx, nx) = Q;
+  p.Wz.bottomRightCorner(nu, nu) = R;
+  p.check();
+  return p;
+}
+
+H2Evaluation evaluate_h2(const H2Plant& plant, const Eigen::MatrixXd& K, bool gradient) {
+  plant.check();
+  expect(K, plant.B.cols(), plant.C.rows(), "gain K", plant.name);
+  const Eigen::MatrixXd Acl = plant.A + plant.B * K * plant.C;
+  const Eigen::MatrixXd Ccl = plant.Cz + plant.Dz * K * plant.C;
+  H2Evaluation e;
+  const Eigen::VectorXcd lambda = Acl.eigenvalues();
+  e.max_real = lambda.size() ? lambda.real().maxCoeff() : -std::numeric_limits<double>::infinity();
+  e.stable = e.max_real < 0;
+  if (!e.stable) {
+    e.J = std::numeric_limits<double>::infinity();
+    return e;
+  }
+  const Eigen::MatrixXd GWG = plant.G * plant.W * plant.G.transpose();
+  e.P = linalg::solve_lyapunov(Acl, GWG).X;
+  const Eigen::MatrixXd WzC = plant.Wz * Ccl;
+  e.J = (Ccl.transpose() * WzC * e.P).trace();
+  if (gradient) {
+    const Eigen::MatrixXd Q = Ccl.transpose() * WzC;
+    const Eigen::MatrixXd L = linalg::solve_lyapunov(Acl, Q, linalg::LyapunovForm::observability).X;
+    e.dJ_dK =
+        2.0 * (plant.B.transpose() * L + plant.Dz.transpose() * WzC) * e.P * plant.C.transpose();
+  }
+  return e;
+}
+
+}  // namespace ase::control
