@@ -1,0 +1,95 @@
+#include "aeroelastic/aeroelastic_file.hpp"
+
+#include "aero/strip_theory.hpp"
+#include "aero/yaml_reader.hpp"
+#include "aeroelastic/wing_strips.hpp"
+#include "structure/beam_assembly.hpp"
+#include "structure/beam_file.hpp"
+
+namespace ase {
+
+namespace {
+/// A YAML boolean (the tree may hold it as a boolean or as the text true / false).
+bool flag(const aero_detail::Reader& r, const std::string& ptr) {
+  const nlohmann::json& j = r.at(ptr);
+  if (j.is_boolean()) return j.get<bool>();
+  if (j.is_string() && (j == "true" || j == "false")) return j == "true";
+  r.fail(ptr, "found " + j.dump() + ", expected true or false");
+}
+}  // namespace
+
+bool is_aeroelastic_file(const std::filesystem::path& path) {
+  try {
+    const YamlTree y = load_yaml_tree(path);
+    return y.tree.is_object() && y.tree.contains("kind") && y.tree["kind"] == "aeroelastic";
+  } catch (const Error&) {
+    return false;
+  }
+}
+
+AeroelasticSetup read_aeroelastic_file(const std::filesystem::path& path) {
+  const YamlTree y = load_yaml_tree(path);
+  const aero_detail::Reader r{y, path.string()};
+  if (!r.has("/kind") || r.text("/kind") != "aeroelastic")
+    r.fail("/kind", "expected `kind: aeroelastic`");
+  AeroelasticSetup s;
+  s.name = r.has("/name") ? r.text("/name") : path.stem().string();
+  s.density = r.number_or("/density", 1.225);
+  if (!(s.density > 0.0)) r.fail("/density", "expected a density > 0 (kg/m^3)");
+
+  // Structure: a beam model file and the modes kept.
+  const std::filesystem::path beam_path = path.parent_path() / r.text("/structure/file");
+  structure::BeamFile bf = structure::read_beam_file(beam_path);
+  if (r.has("/structure/modes")) {
+    const double c = r.number("/structure/modes");
+    if (c < 1 || c != static_cast<int>(c)) r.fail("/structure/modes", "expected a count >= 1");
+    bf.selection.count = static_cast<int>(c);
+  }
+  const structure::BeamMatrices bm = structure::assemble(bf.beam);
+  const structure::ModalModel mm = structure::make_modal_model(bm, 0.0, bf.selection);
+  s.structure = ModalStructure::from_second_order(mm.model);
+  if (r.has("/structure/damping")) {
+    const std::string kind = r.text("/structure/damping/kind");
+    DampingKind dk = DampingKind::none;
+    if (kind == "viscous") dk = DampingKind::viscous;
+    else if (kind == "structural") dk = DampingKind::structural;
+    else if (kind != "none")
+      r.fail("/structure/damping/kind", "found '" + kind + "', expected viscous | structural | none");
+    s.structure.set_damping(dk, r.numbers("/structure/damping/values"));
+  }
+
+  // Strip theory over the beam modes.
+  WingStripOptions w;
+  const std::string st = "/aero/strip_theory";
+  w.semichord = r.number(st + "/semichord");
+  w.axis = r.number(st + "/axis");
+  w.strips = static_cast<int>(r.number_or(st + "/strips", 40));
+  w.hinge = r.number_or(st + "/hinge", 1.0);
+  if (r.has(st + "/flap")) {
+    const std::vector<double> f = r.numbers(st + "/flap");
+    if (f.size() != 2 || !(f[1] > f[0])) r.fail(st + "/flap", "expected [start, end] in m");
+    w.flap_start = f[0];
+    w.flap_end = f[1];
+  }
+  w.gust = r.has(st + "/gust") && flag(r, st + "/gust");
+  const std::vector<double> k = r.numbers("/aero/k");
+  s.gaf = strip_theory_gaf(wing_strip_model(mm, bf.beam.length, w), k);
+  s.gaf.source = path.string() + " (Theodorsen strip theory)";
+
+  // Fit.
+  FitOptions& fo = s.fit_options;
+  if (r.has("/fit/method")) fo.method = fit_method_from_string(r.text("/fit/method"));
+  if (r.has("/fit/lags")) fo.lags = r.numbers("/fit/lags");
+  fo.num_lags = static_cast<int>(r.number_or("/fit/num_lags", fo.num_lags));
+  if (r.has("/fit/lag_rule")) {
+    const std::string rule = r.text("/fit/lag_rule");
+    if (rule == "karpel") fo.lag_rule = FitOptions::LagRule::karpel;
+    else if (rule != "roger") r.fail("/fit/lag_rule", "found '" + rule + "', expected roger | karpel");
+  }
+  if (r.has("/fit/gust_lags")) fo.gust_lags = r.numbers("/fit/gust_lags");
+  if (r.has("/fit/a2")) fo.use_a2 = flag(r, "/fit/a2");
+  s.fit = fit_rational(s.gaf, fo);
+  return s;
+}
+
+}  // namespace ase

@@ -1,0 +1,40 @@
+#pragma once
+/// @file
+/// Result of a flutter sweep (p-k or state-space eigenvalue sweep) in a common form: tracked
+/// eigenvalues per branch and the crossings of the imaginary axis (docs/aeroelastic.md).
+
+#include <complex>
+#include <string>
+#include <vector>
+
+#include "core/state_space.hpp"
+
+namespace ase {
+
+/// Where a branch's damping changes sign.
+struct FlutterCrossing {
+  std::string param = "velocity";  ///< swept parameter
+  double value = 0.0;              ///< parameter at Re(lambda) = 0 (refined by bisection)
+  double omega = 0.0;              ///< |Im lambda| at the crossing, rad/s
+  int branch = 0;                  ///< 0-based branch index (column of FlutterSweep::eigenvalues)
+  int direction = 0;               ///< +1 becomes unstable, -1 becomes stable
+  /// "flutter" (oscillatory, omega > 0) or "divergence" (real root through 0).
+  std::string kind = "flutter";
+  double frequency_hz() const;
+};
+
+/// Tracked eigenvalues lambda = s (1/s) over the swept parameter.
+struct FlutterSweep {
+  std::string param = "velocity";
+  std::vector<double> parameters;        ///< in sweep order (may include refinement points)
+  ComplexMatrix eigenvalues;             ///< points x branches
+  std::vector<std::string> branch_names; ///< mode names (p-k) or "branch<i>" (state space)
+  std::vector<FlutterCrossing> crossings;
+  /// Damping ratio -Re/|lambda| (> 0 stable; 0 for lambda = 0), as modes.hpp.
+  static double damping(std::complex<double> lambda);
+};
+
+/// Classifies a crossing: divergence when omega <= tol * max(1, omega_ref).
+std::string crossing_kind(double omega, double omega_reference);
+
+}  // namespace ase

@@ -1,0 +1,134 @@
+#include "aeroelastic/pk_flutter.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "core/error.hpp"
+#include "io/number_format.hpp"
+
+namespace ase {
+
+namespace {
+
+using Cplx = std::complex<double>;
+
+struct PkContext {
+  const ModalStructure& s;
+  const GafTable& table;
+  double rho;
+  const PkOptions& o;
+  int n;
+};
+
+/// Eigenvalues (Im >= 0 members) of the p-k matrix pencil frozen at reduced frequency k.
+ComplexVector frozen_roots(const PkContext& c, double V, double k) {
+  const double b = c.table.semichord();
+  const double kmin = std::max(c.table.k.front(), 1e-4);
+  const double ke = std::clamp(k, kmin, std::max(kmin, c.table.k.back()));
+  const ComplexMatrix Q = c.table.interpolate(ke, c.o.interpolation).leftCols(c.n);
+  const double q = 0.5 * c.rho * V * V;
+  const Matrix Keff = c.s.K - q * Q.real();
+  const Matrix Ceff = c.s.C - q * (b / V) * Q.imag() / ke;
+  const Eigen::PartialPivLU<Matrix> lu(c.s.M);
+  Matrix A = Matrix::Zero(2 * c.n, 2 * c.n);
+  A.topRightCorner(c.n, c.n).setIdentity();
+  A.bottomLeftCorner(c.n, c.n) = -lu.solve(Keff);
+  A.bottomRightCorner(c.n, c.n) = -lu.solve(Ceff);
+  return Eigen::EigenSolver<Matrix>(A, false).eigenvalues();
+}
+
+/// Converged root of one branch at V, starting from the estimate s0.
+Cplx solve_branch(const PkContext& c, double V, Cplx s0) {
+  const double b = c.table.semichord();
+  Cplx s = s0;
+  for (int it = 0; it < c.o.max_iterations; ++it) {
+    const double k = std::abs(s.imag()) * b / V;
+    const ComplexVector r = frozen_roots(c, V, k);
+    Cplx best = r(0);
+    double dist = std::numeric_limits<double>::infinity();
+    for (Eigen::Index i = 0; i < r.size(); ++i) {
+      if (r(i).imag() < 0.0) continue;
+      const double d = std::abs(r(i) - s);
+      if (d < dist) {
+        dist = d;
+        best = r(i);
+      }
+    }
+    const double knew = best.imag() * b / V;
+    s = best;
+    if (std::abs(knew - k) <= c.o.tolerance * std::max(k, 1e-3)) return s;
+  }
+  throw NumericalError("p-k: no convergence at V = " + format_double(V) + " m/s near s = " +
+                       format_double(s0.real()) + " + " + format_double(s0.imag()) + "i after " +
+                       std::to_string(c.o.max_iterations) + " iterations");
+}
+
+void add_crossing(FlutterSweep& out, const std::string& param, double value, Cplx lambda,
+                  int branch, int direction, double omega_ref) {
+  FlutterCrossing x;
+  x.param = param;
+  x.value = value;
+  x.omega = std::abs(lambda.imag());
+  x.branch = branch;
+  x.direction = direction;
+  x.kind = crossing_kind(x.omega, omega_ref);
+  out.crossings.push_back(x);
+}
+
+void check_velocities(const std::vector<double>& v, const char* who) {
+  if (v.empty()) throw InputError(std::string(who) + ": no velocities to sweep");
+  for (std::size_t i = 0; i < v.size(); ++i)
+    if (!(v[i] > 0.0) || (i > 0 && !(v[i] > v[i - 1])))
+      throw InputError(std::string(who) + ": velocities must be > 0 and increasing (found " +
+                       format_double(v[i]) + " at position " + std::to_string(i + 1) + ")");
+}
+
+}  // namespace
+
+FlutterSweep pk_flutter(const ModalStructure& s, const GafTable& table, double density,
+                        const std::vector<double>& velocities, const PkOptions& o) {
+  check_velocities(velocities, "p-k");
+  if (table.num_modes() != s.num_modes())
+    throw InputError("p-k: the GAF table has " + std::to_string(table.num_modes()) +
+                     " modes, the structure " + std::to_string(s.num_modes()));
+  if (!(density > 0.0)) throw InputError("p-k: density " + format_double(density) + ", expected > 0");
+  const int n = s.num_modes();
+  const PkContext c{s, table, density, o, n};
+  FlutterSweep out;
+  out.parameters = velocities;
+  out.branch_names = s.names;
+  out.eigenvalues.resize(static_cast<Eigen::Index>(velocities.size()), n);
+  double omega_ref = 0.0;
+  for (int j = 0; j < n; ++j) {
+    const double wj = std::sqrt(std::max(s.K(j, j), 0.0) / s.M(j, j));
+    omega_ref = std::max(omega_ref, wj);
+    Cplx est(0.0, wj);
+    for (std::size_t p = 0; p < velocities.size(); ++p) {
+      est = solve_branch(c, velocities[p], est);
+      out.eigenvalues(static_cast<Eigen::Index>(p), j) = est;
+    }
+  }
+  for (int j = 0; j < n; ++j)
+    for (std::size_t p = 1; p < velocities.size(); ++p) {
+      const Cplx la = out.eigenvalues(static_cast<Eigen::Index>(p - 1), j);
+      const Cplx lb = out.eigenvalues(static_cast<Eigen::Index>(p), j);
+      if ((la.real() < 0.0) == (lb.real() < 0.0)) continue;
+      double va = velocities[p - 1], vb = velocities[p];
+      Cplx sa = la, sm = la;
+      for (int it = 0; it < o.max_bisections && vb - va > o.bisection_tolerance * vb; ++it) {
+        const double vm = 0.5 * (va + vb);
+        sm = solve_branch(c, vm, sa);
+        if ((sm.real() < 0.0) == (la.real() < 0.0)) {
+          va = vm;
+          sa = sm;
+        } else {
+          vb = vm;
+        }
+      }
+      add_crossing(out, "velocity", 0.5 * (va + vb), sa, j, la.real() < 0.0 ? 1 : -1, omega_ref);
+    }
+  return out;
+}
+
+}  // namespace ase

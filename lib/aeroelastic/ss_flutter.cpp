@@ -1,0 +1,45 @@
+// State-space flutter sweep: the aeroelastic state matrix A(V) through the analysis sweep engine.
+#include <algorithm>
+
+#include "analysis/sweep.hpp"
+#include "aeroelastic/pk_flutter.hpp"
+
+namespace ase {
+
+FlutterSweep ss_flutter(const ModalStructure& s, const RationalFit& fit, double density,
+                        const std::vector<double>& velocities, int threads) {
+  auto a_of_v = [&](double V) {
+    return aeroelastic_state_matrix(s, fit, FlightCondition::from_velocity_density(V, density, 0.0));
+  };
+  SweepOptions so;
+  so.threads = threads;
+  const SweepResult r = sweep_eigenvalues(a_of_v, velocities, so);
+  FlutterSweep out;
+  out.parameters = r.parameters;
+  out.eigenvalues = r.eigenvalues;
+  for (Eigen::Index b = 0; b < r.eigenvalues.cols(); ++b)
+    out.branch_names.push_back("branch" + std::to_string(b + 1));
+  double omega_ref = 0.0;
+  for (Eigen::Index b = 0; b < r.eigenvalues.cols(); ++b)
+    omega_ref = std::max(omega_ref, std::abs(r.eigenvalues(0, b).imag()));
+  for (const Crossing& c : r.crossings) {
+    // The member with Im > 0 of a pair: the branch's eigenvalue at the nearest sweep point.
+    std::size_t near = 0;
+    for (std::size_t p = 0; p < r.parameters.size(); ++p)
+      if (std::abs(r.parameters[p] - c.parameter) < std::abs(r.parameters[near] - c.parameter))
+        near = p;
+    const std::complex<double> lam = r.eigenvalues(static_cast<Eigen::Index>(near), c.branch);
+    const std::string kind = crossing_kind(c.omega, omega_ref);
+    if (kind == "flutter" && lam.imag() < 0.0) continue;
+    FlutterCrossing x;
+    x.value = c.parameter;
+    x.omega = c.omega;
+    x.branch = c.branch;
+    x.direction = c.direction;
+    x.kind = kind;
+    out.crossings.push_back(x);
+  }
+  return out;
+}
+
+}  // namespace ase
