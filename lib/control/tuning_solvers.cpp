@@ -1,0 +1,76 @@
+#include "control/tuning_solvers.hpp"
+
+#include "control/tuning_solvers_detail.hpp"
+#include "core/error.hpp"
+#include "linalg/riccati.hpp"
+
+#include <cmath>
+#include <sstream>
+
+namespace ase::control {
+
+namespace detail {
+
+void Tracker::record(const Eigen::VectorXd& p, const TuningEvaluation& e, double scale,
+                     bool gradient) {
+  ++result.evaluations;
+  if (gradient) ++result.gradient_evaluations;
+  if (!e.stable) return;
+  const double viol = e.constraints.size() ? std::max(0.0, e.constraints.maxCoeff()) : 0.0;
+  const double f = e.objective * scale;
+  const bool better =
+      viol < best_violation - 1e-12 || (viol <= best_violation + 1e-12 && f < result.objective);
+  if (result.parameters.size() == 0 || better) {
+    best_violation = std::min(best_violation, viol);
+    result.parameters = p;
+    result.objective = f;
+    result.constraints = e.constraints;
+  }
+  HistoryRow row;
+  row.iteration = iteration;
+  row.evaluations = result.evaluations;
+  row.objective = f;
+  row.max_constraint = e.constraints.size() ? e.constraints.maxCoeff() : 0.0;
+  result.history.push_back(row);
+}
+
+void Tracker::iterate(int iter) {
+  iteration = iter;
+  if (options.progress) options.progress(iter, result.objective);
+}
+
+}  // namespace detail
+
+TuningResult solve(const TuningProblem& problem, const SolverOptions& options) {
+  problem.check();
+  const Eigen::VectorXd p0 = problem.gain.parameters();
+  const TuningEvaluation e0 = evaluate(problem, p0, false);
+  if (!e0.stable) {
+    std::ostringstream msg;
+    msg << "tuning: the closed loop of plant '" << e0.unstable_plant
+        << "' is unstable at the starting gain (largest real part " << e0.unstable_real
+        << " 1/s); the H2 cost is infinite there. Start from a stabilizing gain, e.g. the LQR "
+           "design (ase-tune: start: lqr, or ase-tune --lqr PLANT)";
+    throw NumericalError(msg.str());
+  }
+  const double scale = e0.objective > 0 ? e0.objective : 1.0;
+  detail::Tracker t{options, {}, std::numeric_limits<double>::infinity(), 0};
+  if (options.kind == SolverKind::ipopt)
+    detail::run_ipopt(problem, options, scale, t);
+  else
+    detail::run_nlopt(problem, options, scale, t);
+  TuningResult r = std::move(t.result);
+  if (r.parameters.size() == 0) r.parameters = p0;
+  r.gain = problem.gain.gain(r.parameters);
+  return r;
+}
+
+Eigen::MatrixXd lqr_gain(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
+                         const Eigen::MatrixXd& Q, const Eigen::MatrixXd& R) {
+  const auto l = linalg::lqr(A, B, Q, R);
+  if (!l.riccati.ok())
+    throw NumericalError("LQR design failed: SB02MD " + std::string(to_string(l.riccati.status)));
+  return -l.K;  // asekit's feedback convention is u = +K y
+}
+
+}  // namespace ase::control

@@ -1,0 +1,57 @@
+#pragma once
+/// @file
+/// Solvers of a TuningProblem: Ipopt (interior point, exact gradients, limited-memory BFGS
+/// Hessian) and NLopt (derivative-free COBYLA / BOBYQA, and a multi-start of the local method).
+/// Both start from problem.gain.value (the file's start or an LQR design) and report the status,
+/// the best point found and the evaluations used; a failure is reported, never silent.
+
+#include "control/tuning_problem.hpp"
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace ase::control {
+
+enum class SolverKind { ipopt, cobyla, bobyqa, multistart };
+
+struct SolverOptions {
+  SolverKind kind = SolverKind::ipopt;
+  double tolerance = 1e-10;   ///< Ipopt tol / NLopt relative x and f tolerance
+  int max_iterations = 500;   ///< Ipopt iterations / NLopt evaluations per local run
+  int starts = 8;             ///< multistart: number of local runs (first from the start point)
+  double start_spread = 0.5;  ///< multistart: relative perturbation of the start point
+  unsigned seed = 1;
+  /// Called after every accepted iterate / evaluation (progress display); may be empty.
+  std::function<void(int iteration, double objective)> progress;
+};
+
+struct HistoryRow {
+  int iteration = 0;
+  int evaluations = 0;
+  double objective = 0;       ///< unscaled aggregated objective
+  double max_constraint = 0;  ///< largest constraint value (0 if none)
+};
+
+struct TuningResult {
+  bool success = false;
+  std::string status;          ///< solver's own status text
+  Eigen::VectorXd parameters;  ///< best feasible-or-least-infeasible point found
+  Eigen::MatrixXd gain;
+  double objective = 0;  ///< unscaled aggregated objective at `parameters`
+  Eigen::VectorXd constraints;
+  int evaluations = 0;  ///< objective evaluations
+  int gradient_evaluations = 0;
+  std::vector<HistoryRow> history;
+};
+
+/// @throws NumericalError when a plant's closed loop is unstable at the start (the message names
+/// the plant and its largest real part and suggests the LQR start); InputError on a bad problem.
+TuningResult solve(const TuningProblem& problem, const SolverOptions& options = {});
+
+/// Full-state LQR reference design u = K x (K = -R^-1 B^T X) of one plant, as a start point.
+/// @throws NumericalError when SB02MD fails (status text).
+Eigen::MatrixXd lqr_gain(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
+                         const Eigen::MatrixXd& Q, const Eigen::MatrixXd& R);
+
+}  // namespace ase::control
