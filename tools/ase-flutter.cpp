@@ -2,8 +2,8 @@
 // the eigenvalue sweep of the rational state-space model; CSV table or JSON with crossings.
 #include <cmath>
 #include <iostream>
-#include <numbers>
 #include <nlohmann/json.hpp>
+#include <numbers>
 #include <sstream>
 
 #include "aeroelastic/aeroelastic_file.hpp"
@@ -73,7 +73,8 @@ int main(int argc, char** argv) {
       "Flutter sweep of an aeroelastic model (docs/aeroelastic.md): p-k on the tabulated GAFs\n"
       "(--method pk, default) or the eigenvalue sweep of the rational state-space model\n"
       "(--method ss). Columns velocity (m/s), branch, freq_hz = |Im s|/2pi, damping = -Re s/|s|\n"
-      "(> 0 stable), real, imag (s in 1/s). JSON adds `crossings` (flutter / divergence points).\n"};
+      "(> 0 stable), real, imag (s in 1/s). JSON adds `crossings` (flutter / divergence "
+      "points).\n"};
   app.name("ase-flutter");
   tool::setup_app(app, "ase-flutter models/goland_wing/aeroelastic.yaml --sweep velocity=60:5:200");
   std::string model, sweep, method = "pk", format = "csv", output;
@@ -82,7 +83,8 @@ int main(int argc, char** argv) {
   app.add_option("MODEL", model, "aeroelastic model file (YAML, kind: aeroelastic)")->required();
   app.add_option("--sweep", sweep, "velocity=START:STEP:STOP (m/s)")->required();
   app.add_option("--method", method, "pk (default) or ss")->check(CLI::IsMember({"pk", "ss"}));
-  app.add_option("--format", format, "csv (default) or json")->check(CLI::IsMember({"csv", "json"}));
+  app.add_option("--format", format, "csv (default) or json")
+      ->check(CLI::IsMember({"csv", "json"}));
   app.add_option("--density", density, "air density (kg/m^3); default: the model's `density`");
   app.add_option("-o,--output", output, "output file (default: stdout)");
   app.add_flag("-q,--quiet", quiet, "no progress");

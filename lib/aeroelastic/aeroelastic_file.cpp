@@ -51,10 +51,13 @@ AeroelasticSetup read_aeroelastic_file(const std::filesystem::path& path) {
   if (r.has("/structure/damping")) {
     const std::string kind = r.text("/structure/damping/kind");
     DampingKind dk = DampingKind::none;
-    if (kind == "viscous") dk = DampingKind::viscous;
-    else if (kind == "structural") dk = DampingKind::structural;
+    if (kind == "viscous")
+      dk = DampingKind::viscous;
+    else if (kind == "structural")
+      dk = DampingKind::structural;
     else if (kind != "none")
-      r.fail("/structure/damping/kind", "found '" + kind + "', expected viscous | structural | none");
+      r.fail("/structure/damping/kind",
+             "found '" + kind + "', expected viscous | structural | none");
     s.structure.set_damping(dk, r.numbers("/structure/damping/values"));
   }
 
@@ -83,8 +86,10 @@ AeroelasticSetup read_aeroelastic_file(const std::filesystem::path& path) {
   fo.num_lags = static_cast<int>(r.number_or("/fit/num_lags", fo.num_lags));
   if (r.has("/fit/lag_rule")) {
     const std::string rule = r.text("/fit/lag_rule");
-    if (rule == "karpel") fo.lag_rule = FitOptions::LagRule::karpel;
-    else if (rule != "roger") r.fail("/fit/lag_rule", "found '" + rule + "', expected roger | karpel");
+    if (rule == "karpel")
+      fo.lag_rule = FitOptions::LagRule::karpel;
+    else if (rule != "roger")
+      r.fail("/fit/lag_rule", "found '" + rule + "', expected roger | karpel");
   }
   if (r.has("/fit/gust_lags")) fo.gust_lags = r.numbers("/fit/gust_lags");
   if (r.has("/fit/a2")) fo.use_a2 = flag(r, "/fit/a2");

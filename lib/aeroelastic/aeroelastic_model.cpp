@@ -152,15 +152,16 @@ StateSpace build_aeroelastic_model(const ModalStructure& s, const RationalFit& f
   const int n = s.num_modes();
   SignalList states, outputs;
   for (int i = 0; i < n; ++i)
-    states.push_back(make_signal(s.names[i], s.unit, "modal displacement", 2,
-                                 StateKind::displacement));
+    states.push_back(
+        make_signal(s.names[i], s.unit, "modal displacement", 2, StateKind::displacement));
   for (int i = 0; i < n; ++i)
-    states.push_back(make_signal(s.names[i] + "_dot", s.unit + "/s", "modal velocity", 2,
-                                 StateKind::rate));
+    states.push_back(
+        make_signal(s.names[i] + "_dot", s.unit + "/s", "modal velocity", 2, StateKind::rate));
   for (int i = 0; i < a.A.rows() - 2 * n; ++i)
     states.push_back(make_signal("aero_lag_" + std::to_string(i + 1), "",
                                  "aerodynamic lag state (" + to_string(fit.method) + " fit)", 1));
-  for (int i = 0; i < n; ++i) outputs.push_back(make_signal(s.names[i], s.unit, "modal displacement"));
+  for (int i = 0; i < n; ++i)
+    outputs.push_back(make_signal(s.names[i], s.unit, "modal displacement"));
   for (int i = 0; i < n; ++i)
     outputs.push_back(make_signal(s.names[i] + "_dot", s.unit + "/s", "modal velocity"));
   for (int i = 0; i < n; ++i)
@@ -185,9 +186,9 @@ StateSpace build_aeroelastic_model(const ModalStructure& s, const RationalFit& f
   if (fc.has_altitude) op.set(op::altitude, fc.altitude, "m");
   op.set_info("model", "aeroelastic");
   op.set_info("fit", to_string(fit.method));
-  return StateSpace(std::move(a.A), std::move(a.B), std::move(a.G), std::move(a.C),
-                    std::move(a.D), std::move(a.H), std::move(states), std::move(inputs),
-                    std::move(gusts), std::move(outputs), std::move(op));
+  return StateSpace(std::move(a.A), std::move(a.B), std::move(a.G), std::move(a.C), std::move(a.D),
+                    std::move(a.H), std::move(states), std::move(inputs), std::move(gusts),
+                    std::move(outputs), std::move(op));
 }
 
 }  // namespace ase

@@ -8,7 +8,8 @@
 /// right-hand side; p = s b / V; fit Q(p) = A0 + A1 p + A2 p^2 + D (pI - R)^-1 E p). Using
 /// (pI - R)^-1 p = I + (pI - R)^-1 R the lag states are driven by u itself, not by its rate:
 /// @f[ \dot x_a = \tfrac{V}{b} (R x_a + R E u), \qquad
-///     f_h = q [ (A_0 + D E) u + \tfrac{b}{V} A_1 \dot u + (\tfrac{b}{V})^2 A_2 \ddot u + D x_a ] @f]
+///     f_h = q [ (A_0 + D E) u + \tfrac{b}{V} A_1 \dot u + (\tfrac{b}{V})^2 A_2 \ddot u + D x_a ]
+///     @f]
 /// with u = [xi; delta; w_g / V]. The structure M xi'' + C xi' + K xi = f_h then gives
 ///   (M - q (b/V)^2 A2_hh) xi'' + (C - q (b/V) A1_hh) xi' + (K - q A0'_hh) xi = q D x_a + ...
 /// States: [xi (mode names); xi_dot (`<mode>_dot`); aero lag states (`aero_lag_<i>`)].

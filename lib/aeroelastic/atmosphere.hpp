@@ -9,9 +9,9 @@ namespace ase {
 
 /// Standard-atmosphere state at one altitude (SI).
 struct AtmosphereState {
-  double temperature = 0.0;   ///< K
-  double pressure = 0.0;      ///< Pa
-  double density = 0.0;       ///< kg/m^3
+  double temperature = 0.0;     ///< K
+  double pressure = 0.0;        ///< Pa
+  double density = 0.0;         ///< kg/m^3
   double speed_of_sound = 0.0;  ///< m/s
 };
 

@@ -26,9 +26,9 @@ struct FlutterCrossing {
 /// Tracked eigenvalues lambda = s (1/s) over the swept parameter.
 struct FlutterSweep {
   std::string param = "velocity";
-  std::vector<double> parameters;        ///< in sweep order (may include refinement points)
-  ComplexMatrix eigenvalues;             ///< points x branches
-  std::vector<std::string> branch_names; ///< mode names (p-k) or "branch<i>" (state space)
+  std::vector<double> parameters;         ///< in sweep order (may include refinement points)
+  ComplexMatrix eigenvalues;              ///< points x branches
+  std::vector<std::string> branch_names;  ///< mode names (p-k) or "branch<i>" (state space)
   std::vector<FlutterCrossing> crossings;
   /// Damping ratio -Re/|lambda| (> 0 stable; 0 for lambda = 0), as modes.hpp.
   static double damping(std::complex<double> lambda);

@@ -92,7 +92,8 @@ FlutterSweep pk_flutter(const ModalStructure& s, const GafTable& table, double d
   if (table.num_modes() != s.num_modes())
     throw InputError("p-k: the GAF table has " + std::to_string(table.num_modes()) +
                      " modes, the structure " + std::to_string(s.num_modes()));
-  if (!(density > 0.0)) throw InputError("p-k: density " + format_double(density) + ", expected > 0");
+  if (!(density > 0.0))
+    throw InputError("p-k: density " + format_double(density) + ", expected > 0");
   const int n = s.num_modes();
   const PkContext c{s, table, density, o, n};
   FlutterSweep out;

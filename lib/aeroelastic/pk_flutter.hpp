@@ -22,7 +22,7 @@ namespace ase {
 struct PkOptions {
   GafInterpolation interpolation = GafInterpolation::spline;
   int max_iterations = 100;
-  double tolerance = 1e-10;      ///< on k, relative to max(k, 1e-3)
+  double tolerance = 1e-10;           ///< on k, relative to max(k, 1e-3)
   double bisection_tolerance = 1e-9;  ///< on V, relative
   int max_bisections = 80;
 };

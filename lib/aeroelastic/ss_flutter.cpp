@@ -1,15 +1,16 @@
 // State-space flutter sweep: the aeroelastic state matrix A(V) through the analysis sweep engine.
 #include <algorithm>
 
-#include "analysis/sweep.hpp"
 #include "aeroelastic/pk_flutter.hpp"
+#include "analysis/sweep.hpp"
 
 namespace ase {
 
 FlutterSweep ss_flutter(const ModalStructure& s, const RationalFit& fit, double density,
                         const std::vector<double>& velocities, int threads) {
   auto a_of_v = [&](double V) {
-    return aeroelastic_state_matrix(s, fit, FlightCondition::from_velocity_density(V, density, 0.0));
+    return aeroelastic_state_matrix(s, fit,
+                                    FlightCondition::from_velocity_density(V, density, 0.0));
   };
   SweepOptions so;
   so.threads = threads;

@@ -18,13 +18,13 @@ namespace ase {
 
 /// A uniform straight wing with an optional trailing-edge flap.
 struct WingStripOptions {
-  int strips = 40;          ///< equal-width strips from root to tip
-  double semichord = 1.0;   ///< b (m), also the reference semichord of k
-  double axis = 0.0;        ///< a: elastic axis aft of the midchord, in semichords
-  double hinge = 1.0;       ///< c: flap hinge aft of the midchord (>= 1: no flap)
+  int strips = 40;                          ///< equal-width strips from root to tip
+  double semichord = 1.0;                   ///< b (m), also the reference semichord of k
+  double axis = 0.0;                        ///< a: elastic axis aft of the midchord, in semichords
+  double hinge = 1.0;                       ///< c: flap hinge aft of the midchord (>= 1: no flap)
   double flap_start = 0.0, flap_end = 0.0;  ///< spanwise flap extent (m)
   std::string flap_name = "flap";
-  bool gust = false;        ///< add one uniform vertical gust column "gust"
+  bool gust = false;              ///< add one uniform vertical gust column "gust"
   double gust_reference_x = 0.0;  ///< m, streamwise (midchord of every strip at x = 0)
 };
 

@@ -55,7 +55,8 @@ TEST(AeroelasticModel, TransferFunctionEqualsFrequencyDomainFit) {
       // Velocity and acceleration outputs are i omega and -omega^2 times the displacement.
       const std::complex<double> vel = F(n + i, 0) + d1 * F(n + i, 1) + d2 * F(n + i, 2);
       EXPECT_LT(std::abs(vel - iw * xi_flap(i)), 1e-8 * (1.0 + std::abs(vel)));
-      const std::complex<double> acc = F(2 * n + i, 0) + d1 * F(2 * n + i, 1) + d2 * F(2 * n + i, 2);
+      const std::complex<double> acc =
+          F(2 * n + i, 0) + d1 * F(2 * n + i, 1) + d2 * F(2 * n + i, 2);
       EXPECT_LT(std::abs(acc + omega * omega * xi_flap(i)), 1e-8 * (1.0 + std::abs(acc)));
     }
   }
