@@ -25,7 +25,7 @@ ase_test_suite(validation/periodic DEPS asekit_periodic asekit_io)
 ase_test_suite(validation/structure DEPS asekit_structure asekit_io)
 ase_test_suite(validation/aero DEPS asekit_aero asekit_io)
 ase_test_suite(validation/aeroelastic DEPS asekit_aeroelastic asekit_io)
-ase_test_suite(validation/rotor DEPS asekit_rotor asekit_io)
+ase_test_suite(validation/rotor DEPS asekit_rotor asekit_periodic)
 ase_test_suite(validation/reduce DEPS asekit_reduce asekit_io)
 ase_test_suite(validation/control DEPS asekit_control asekit_io)
 

@@ -161,8 +161,11 @@ TrimResult trim_periodic(const NonlinearModel& model, const Vector& u0, const Ve
     for (auto& t : tasks) t.get();
     Eigen::FullPivLU<Matrix> lu(J);
     if (!lu.isInvertible()) {
+      Vector avg(m);
+      for (Eigen::Index i = 0; i < m; ++i)
+        avg(i) = r(nx + i) * p.target_scale[static_cast<size_t>(i)] + p.target_value[static_cast<size_t>(i)];
       res.message = "trim: the Newton matrix is singular (a trim variable has no effect on its targets, or the "
-                    "orbit is not isolated)";
+                    "orbit is not isolated); " + worst_target(p, targets, avg);
       break;
     }
     Vector dz = lu.solve(-r);
