@@ -1,0 +1,42 @@
+// ase-flutter end to end on the bundled Goland wing (docs/aeroelastic.md; benchmarks.md
+// "Flutter": 137.2 m/s, 70.7 rad/s within 2 %).
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "support/test_support.hpp"
+
+namespace {
+
+using ase::test::run_tool;
+
+std::string goland() {
+  return (ase::test::source_dir() / "models/goland_wing/aeroelastic.yaml").string();
+}
+
+TEST(AseFlutter, CsvColumnsAndJsonCrossings) {
+  const auto csv = run_tool("ase-flutter", goland() + " --sweep velocity=100:10:160 -q");
+  ASSERT_EQ(csv.exit_code, 0) << csv.err;
+  EXPECT_EQ(csv.out.rfind("velocity,branch,freq_hz,damping,real,imag\n", 0), 0u);
+  for (const std::string method : {"pk", "ss"}) {
+    const std::filesystem::path out = ase::test::temp_dir() / "flutter.json";
+    const auto r = run_tool("ase-flutter", goland() + " --sweep velocity=100:10:160 --method " +
+                                               method + " --format json -o " + out.string());
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const nlohmann::json j = nlohmann::json::parse(ase::test::read_text(out));
+    ASSERT_GE(j.at("crossings").size(), 1u) << method;
+    const nlohmann::json& c = j["crossings"][0];
+    EXPECT_EQ(c.at("param"), "velocity");
+    EXPECT_EQ(c.at("kind"), "flutter");
+    EXPECT_NEAR(c.at("value").get<double>(), 137.2, 0.02 * 137.2) << method;
+    EXPECT_NEAR(c.at("freq_hz").get<double>() * 2.0 * 3.141592653589793, 70.7, 0.02 * 70.7);
+  }
+}
+
+TEST(AseFlutter, BadSweepExitsTwo) {
+  const auto r = run_tool("ase-flutter", goland() + " --sweep velocity=100:-10:160");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--sweep"), std::string::npos);
+}
+
+}  // namespace
