@@ -17,7 +17,7 @@ foreach(_tool_line IN ITEMS
     "ase-reduce|asekit_io;asekit_reduce"
     "ase-trim|asekit_io;asekit_rotor"
     "ase-simulate|asekit_io;asekit_rotor"
-    "ase-linearize|asekit_io;asekit_rotor"
+    "ase-linearize|asekit_io;asekit_rotor;asekit_aeroelastic"
     "ase-flutter|asekit_io;asekit_aeroelastic")
   string(REPLACE "|" ";" _parts "${_tool_line}")
   list(POP_FRONT _parts _name)

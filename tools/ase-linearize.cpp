@@ -3,6 +3,7 @@
 // with every signal tagged (frame, blade, derivative order) for ase-periodic.
 #include <iostream>
 
+#include "aeroelastic/aeroelastic_file.hpp"
 #include "core/error.hpp"
 #include "core/linearize.hpp"
 #include "io/model_file.hpp"
@@ -26,9 +27,33 @@ int main(int argc, char** argv) {
   app.add_flag("--finite-differences", fd, "central finite differences instead of exact AutoDiff Jacobians");
   app.add_option("-o,--output", output, "file to write (format by extension: .mat, .yaml, .json, ...)")->required();
   return tool::run(app, argc, argv, [&] {
+    if (is_aeroelastic_file(model_path)) {
+      // Aeroelastic plant (docs/aeroelastic.md): --at V=...,rho=... [,mach=...] or mach=...,altitude=...
+      const AeroelasticSetup s = read_aeroelastic_file(model_path);
+      double V = -1, rho = s.density, mach = 0, altitude = -1e9;
+      for (const auto& [k, v] : tool::parse_overrides(at)) {
+        if (k == "V") V = v;
+        else if (k == "rho") rho = v;
+        else if (k == "mach" || k == "Mach") mach = v;
+        else if (k == "altitude") altitude = v;
+        else throw InputError("--at: unknown parameter '" + k + "' for an aeroelastic model (expected V, rho, mach, altitude)");
+      }
+      if (V <= 0 && altitude < -1e8)
+        throw InputError(model_path + ": --at needs V=...[,rho=...] or mach=...,altitude=... (m) for an aeroelastic model");
+      const FlightCondition fc = altitude > -1e8 ? FlightCondition::from_mach_altitude(mach, altitude)
+                                                 : FlightCondition::from_velocity_density(V, rho, mach);
+      StateSpace plant = build_aeroelastic_model(s.structure, s.fit, fc);
+      plant.operating_point().set_info("source", model_path);
+      write_model(plant, output);
+      std::cout << "ase-linearize: " << s.name << " at V = " << fc.velocity << " m/s, rho = " << fc.density
+                << " kg/m^3: " << plant.num_states() << " states, " << plant.num_inputs() << " inputs, "
+                << plant.num_disturbances() << " disturbances, " << plant.num_outputs() << " outputs -> "
+                << output << "\n";
+      return;
+    }
     if (!is_rotor_file(model_path))
       throw InputError(model_path + ": not a model that ase-linearize can linearize (expected a YAML file with "
-                                    "'kind: rotor')");
+                                    "'kind: rotor' or 'kind: aeroelastic')");
     RotorSpec spec = read_rotor_spec(model_path);
     for (const auto& [k, v] : tool::parse_overrides(at)) apply_override(spec, k, v);
     if (azimuths > 0) spec.azimuths = azimuths;
