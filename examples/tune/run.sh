@@ -30,3 +30,18 @@ PY
   --q 1,1,1,1 --r 0.1 -o "$OUT/lqr.yaml"
 grep -q "status: ok" "$OUT/lqr.yaml"
 echo "lqr reference OK"
+# Errors: an unknown signal name exits 2 and lists the known names; an unstable start offers LQR.
+sed "s/measured: \[disp1, vel2\]/measured: [disp1, velocity2]/" "$OUT/tune.yaml" > "$OUT/bad.yaml"
+set +e
+"$BIN/ase-tune" "$OUT/bad.yaml" -o "$OUT/bad_result.yaml" --quiet > /dev/null 2> "$OUT/bad.err"
+rc=$?
+set -e
+[ "$rc" = 2 ] && grep -q "velocity2" "$OUT/bad.err" && grep -q "vel2" "$OUT/bad.err"
+[ ! -e "$OUT/bad_result.yaml" ]
+sed "s/start: \[\[0, 0\]\]/start: [[5, 0]]/" "$OUT/tune.yaml" > "$OUT/unstable.yaml"
+set +e
+"$BIN/ase-tune" "$OUT/unstable.yaml" --quiet > /dev/null 2> "$OUT/unstable.err"
+rc=$?
+set -e
+[ "$rc" = 1 ] && grep -q "LQR" "$OUT/unstable.err"
+echo "error cases OK"

@@ -48,9 +48,10 @@ DampingEvaluation evaluate_damping(const H2Plant& plant, const Eigen::MatrixXd& 
     }
   }
   if (g.empty())
-    throw NumericalError("evaluate_damping: plant '" + plant.name +
-                         "' has no closed-loop mode in the band [" + std::to_string(req.omega_min) +
-                         ", " + std::to_string(req.omega_max) + "] rad/s");
+    throw NumericalError(
+        "evaluate_damping: plant '" + plant.name + "' has no closed-loop mode in the band [" +
+        std::to_string(req.omega_min) + ", " +
+        (req.omega_max > 1e299 ? std::string("inf") : std::to_string(req.omega_max)) + "] rad/s");
   double gmax = g[0];
   for (double v : g) gmax = std::max(gmax, v);
   double sum = 0;
