@@ -29,6 +29,14 @@ echo "== 4. Two-mass oscillator (YAML second-order model) -> .mat, modes as JSON
 "$bin/ase-export" "$oscillator" -o "$out/two_dof_oscillator.mat"
 "$bin/ase-modes" "$oscillator" --format json -o "$out/two_dof_oscillator_modes.json"
 
+echo "== 5. Rotor in forward flight: trim -> periodic linearization -> MBC -> Floquet"
+rotor="$root/models/rotor_forward_flight/rotor.yaml"
+"$bin/ase-trim" "$rotor" --format json -o "$out/rotor_trim.json"
+"$bin/ase-linearize" "$rotor" --azimuths 36 -o "$out/rotor_forward_flight_periodic.mat"
+"$bin/ase-periodic" "$out/rotor_forward_flight_periodic.mat" --mbc --floquet --quiet \
+  --modes "$out/rotor_forward_flight_modes.csv"
+cat "$out/rotor_forward_flight_modes.csv"
+
 echo "== checks"
 for f in nrel5mw_parked.mat nrel5mw_parked.csv nrel5mw_parked_modes.csv two_dof_oscillator.mat \
          two_dof_oscillator_modes.json; do
@@ -52,5 +60,15 @@ w = [math.sqrt(0.5), math.sqrt(2.0)]
 for m, wi in zip(modes, w):
     assert abs(m["freq_hz"] - wi / (2 * math.pi)) < 1e-12, m
     assert abs(m["damping"] - (0.1 / (2 * wi) + 0.02 * wi / 2)) < 1e-12, m
+PY
+/usr/bin/python3 - "$out/rotor_trim.json" "$out/rotor_forward_flight_modes.csv" <<'PY'
+import csv, json, sys
+trim = json.load(open(sys.argv[1]))
+assert trim["converged"], trim.get("message")
+for name, t in trim["targets"].items():
+    assert abs(t["residual"]) <= 1e-6 * max(1.0, abs(t["target"])), (name, t)
+rows = list(csv.DictReader(open(sys.argv[2])))
+assert len(rows) == 8, f"expected 8 rotor modes (16 states), got {len(rows)}"
+assert all(float(r["damping"]) > 0 for r in rows), "the trimmed rotor should be stable"
 PY
 echo "demo: all results in $out"
