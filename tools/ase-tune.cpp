@@ -81,6 +81,7 @@ Study read_study(const std::string& path) {
   const YamlTree t = load_yaml_tree(path);
   Reader rd{t, path};
   const json& root = t.tree;
+  if (!root.is_object()) rd.fail("", "expected a mapping with plants, measured, inputs, ...");
   Study s;
   const json* plants = rd.get(root, "plants");
   if (!plants || !plants->is_array() || plants->empty())
