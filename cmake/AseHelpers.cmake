@@ -44,5 +44,6 @@ function(ase_test_suite domain)
   gtest_discover_tests(${_exe}
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
     PROPERTIES ENVIRONMENT "ASE_SOURCE_DIR=${PROJECT_SOURCE_DIR};ASE_SHARED_DIR=${ASE_SHARED_DIR};ASE_BIN_DIR=${CMAKE_BINARY_DIR}/bin"
+               LABELS "${_exe}"
     DISCOVERY_TIMEOUT 60)
 endfunction()

@@ -17,7 +17,11 @@ ase_test_suite(aeroelastic DEPS asekit_aeroelastic asekit_io)
 ase_test_suite(rotor DEPS asekit_rotor)
 ase_test_suite(reduce DEPS asekit_reduce asekit_io)
 ase_test_suite(control DEPS asekit_control asekit_io)
-ase_test_suite(tools DEPS asekit_io)
+# Tests that run the built tools and the example scripts; the sanitizer pass of CI turns them off.
+option(ASE_TOOL_TESTS "Test the command-line tools and run the examples" ON)
+if(ASE_TOOL_TESTS)
+  ase_test_suite(tools DEPS asekit_io)
+endif()
 # Validation against published results, one suite per domain (tests/validation/DOMAIN/).
 ase_test_suite(validation/core DEPS asekit_core asekit_io)
 ase_test_suite(validation/analysis DEPS asekit_analysis asekit_io)
@@ -31,13 +35,16 @@ ase_test_suite(validation/control DEPS asekit_control asekit_io)
 
 # Every examples/NAME/run.sh runs end to end as a test: `bash run.sh BIN_DIR OUT_DIR`, exit 0
 # required; the script itself checks its results (examples/README.md).
-file(GLOB _examples CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/*/run.sh)
+set(_examples "")
+if(ASE_TOOL_TESTS)
+  file(GLOB _examples CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/examples/*/run.sh)
+endif()
 foreach(_ex IN LISTS _examples)
   get_filename_component(_dir ${_ex} DIRECTORY)
   get_filename_component(_name ${_dir} NAME)
   add_test(NAME example_${_name}
            COMMAND bash ${_ex} ${CMAKE_BINARY_DIR}/bin ${CMAKE_BINARY_DIR}/examples-out/${_name}
            WORKING_DIRECTORY ${_dir})
-  set_tests_properties(example_${_name} PROPERTIES
+  set_tests_properties(example_${_name} PROPERTIES LABELS example
     ENVIRONMENT "ASE_SOURCE_DIR=${PROJECT_SOURCE_DIR};ASE_SHARED_DIR=${ASE_SHARED_DIR};ASE_QUIET=1")
 endforeach()
