@@ -1,6 +1,7 @@
-// ase-linearize: trims a model and writes its linearization. For a rotor model this is the
-// periodic A(psi), B(psi), Gamma(psi), C(psi), D(psi) at N azimuth stations of the trim orbit,
-// with every signal tagged (frame, blade, derivative order) for ase-periodic.
+// ase-linearize: writes the linear model of a model file at an operating point. An aeroelastic
+// model gives the aeroservoelastic plant at a flight condition; a rotor model is trimmed and gives
+// the periodic A(psi), B(psi), Gamma(psi), C(psi), D(psi) at N azimuth stations of the trim
+// orbit, with every signal tagged (frame, blade, derivative order) for ase-periodic.
 #include <iostream>
 
 #include "aeroelastic/aeroelastic_file.hpp"
@@ -13,8 +14,9 @@
 
 int main(int argc, char** argv) {
   using namespace ase;
-  CLI::App app{"Linearizes a model about its trim. Rotor models (kind: rotor) give a periodic\n"
-               "state-space model sampled at --azimuths stations of the trimmed orbit."};
+  CLI::App app{"Writes the linear model of a model file. Aeroelastic models (kind: aeroelastic) give\n"
+               "the plant at --at V=...,rho=... (or mach=...,altitude=...); rotor models (kind: rotor)\n"
+               "are trimmed and give a periodic state-space model sampled at --azimuths stations."};
   app.name("ase-linearize");
   tool::setup_app(app, "ase-linearize models/rotor_forward_flight/rotor.yaml --azimuths 36 -o periodic.mat");
   std::string model_path, at, output;
@@ -23,7 +25,7 @@ int main(int argc, char** argv) {
   app.add_option("MODEL", model_path, "model file")->required();
   app.add_option("--azimuths", azimuths, "azimuth stations per revolution (default: the model file's)")
       ->check(CLI::Range(2, 100000));
-  app.add_option("--at", at, "operating-point overrides, e.g. rotor_speed=30,advance_ratio=0.3,theta0=0.1");
+  app.add_option("--at", at, "operating point: V=137,rho=1.225 (aeroelastic) or rotor_speed=30,advance_ratio=0.3,theta0=0.1 (rotor)");
   app.add_flag("--finite-differences", fd, "central finite differences instead of exact AutoDiff Jacobians");
   app.add_option("-o,--output", output, "file to write (format by extension: .mat, .yaml, .json, ...)")->required();
   return tool::run(app, argc, argv, [&] {
