@@ -37,6 +37,16 @@ rotor="$root/models/rotor_forward_flight/rotor.yaml"
   --modes "$out/rotor_forward_flight_modes.csv"
 cat "$out/rotor_forward_flight_modes.csv"
 
+echo "== 6. Goland wing: strip-theory GAFs -> Roger fit -> plant.mat -> flutter speed"
+goland="$root/models/goland_wing/aeroelastic.yaml"
+"$bin/ase-linearize" "$goland" --at V=120,rho=1.225 -o "$out/goland_plant.mat"
+"$bin/ase-flutter" "$goland" --sweep velocity=100:5:170 --method ss --format json -q \
+  -o "$out/goland_flutter.json"
+/usr/bin/python3 -c 'import json, sys
+c = [x for x in json.load(open(sys.argv[1]))["crossings"] if x["kind"] == "flutter"][0]
+print("Goland wing flutter: %.2f m/s at %.2f rad/s (Goland: 137.2 m/s, 70.7 rad/s)" % (c["value"], c["omega"]))' \
+  "$out/goland_flutter.json"
+
 echo "== checks"
 for f in nrel5mw_parked.mat nrel5mw_parked.csv nrel5mw_parked_modes.csv two_dof_oscillator.mat \
          two_dof_oscillator_modes.json; do
@@ -70,5 +80,12 @@ for name, t in trim["targets"].items():
 rows = list(csv.DictReader(open(sys.argv[2])))
 assert len(rows) == 8, f"expected 8 rotor modes (16 states), got {len(rows)}"
 assert all(float(r["damping"]) > 0 for r in rows), "the trimmed rotor should be stable"
+PY
+/usr/bin/python3 - "$out/goland_flutter.json" <<'PY'
+import json, sys
+flutter = [c for c in json.load(open(sys.argv[1]))["crossings"] if c["kind"] == "flutter"]
+assert flutter, "no flutter crossing found"
+assert abs(flutter[0]["value"] - 137.2) < 0.02 * 137.2, flutter[0]
+assert abs(flutter[0]["omega"] - 70.7) < 0.02 * 70.7, flutter[0]
 PY
 echo "demo: all results in $out"
