@@ -16,6 +16,9 @@ function(ase_domain name)
     $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/lib>
     $<INSTALL_INTERFACE:include/asekit>)
   target_link_libraries(asekit_${name} ${_scope} ${ARG_DEPS})
+  # Public headers use C++20 (defaulted comparisons), so consumers of the installed package
+  # compile with it too.
+  target_compile_features(asekit_${name} ${_scope} cxx_std_20)
   set_target_properties(asekit_${name} PROPERTIES EXPORT_NAME ${name} OUTPUT_NAME asekit_${name})
   set_property(GLOBAL APPEND PROPERTY ASE_DOMAINS asekit_${name})
 endfunction()
