@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "periodic/table_text.hpp"
 #include "periodic/fourier.hpp"
 #include "periodic/mbc.hpp"
 #include "periodic/mode_table.hpp"
@@ -11,27 +12,9 @@
 namespace ase {
 namespace {
 
-std::string number(double v) {
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
-
-std::string quoted_csv(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string out = "\"";
-  for (char c : s) out += (c == '"') ? std::string("\"\"") : std::string(1, c);
-  return out + "\"";
-}
-
-std::string json_string(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += static_cast<unsigned char>(c) < 0x20 ? ' ' : c;
-  }
-  return out + "\"";
-}
+using table_text::csv_field;
+using table_text::json_string;
+using table_text::number;
 
 struct PointModes {
   std::vector<ModeRow> averaged, floquet;
@@ -139,11 +122,11 @@ std::vector<CampbellRow> campbell(const std::vector<CampbellPoint>& points, cons
 
 std::string campbell_csv(const std::vector<CampbellRow>& rows, const std::string& parameter) {
   std::ostringstream o;
-  o << "track," << quoted_csv(parameter) << ",method,freq_hz,damping,mac,low_confidence,dominant_dofs,real,imag\n";
+  o << "track," << csv_field(parameter) << ",method,freq_hz,damping,mac,low_confidence,dominant_dofs,real,imag\n";
   for (const auto& r : rows)
     o << r.track << ',' << number(r.value) << ',' << r.method << ',' << number(r.freq_hz) << ','
       << number(r.damping) << ',' << number(r.mac) << ',' << (r.low_confidence ? 1 : 0) << ','
-      << quoted_csv(r.dominant_dofs) << ',' << number(r.eigenvalue.real()) << ','
+      << csv_field(r.dominant_dofs) << ',' << number(r.eigenvalue.real()) << ','
       << number(r.eigenvalue.imag()) << '\n';
   return o.str();
 }

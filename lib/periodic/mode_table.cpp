@@ -10,6 +10,7 @@
 
 #include "analysis/modes.hpp"
 #include "core/error.hpp"
+#include "periodic/table_text.hpp"
 
 namespace ase {
 namespace {
@@ -27,31 +28,9 @@ bool is_rate(const SignalList& states, int i) {
   return 2 * pos >= count;
 }
 
-std::string number(double v) {
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
-
-std::string csv_field(const std::string& s) {
-  if (s.find_first_of(",\"\n") == std::string::npos) return s;
-  std::string out = "\"";
-  for (char c : s) out += (c == '"') ? std::string("\"\"") : std::string(1, c);
-  return out + "\"";
-}
-
-std::string json_string(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    if (static_cast<unsigned char>(c) < 0x20) {
-      out += ' ';
-      continue;
-    }
-    out += c;
-  }
-  return out + "\"";
-}
+using table_text::csv_field;
+using table_text::json_string;
+using table_text::number;
 
 void number_rows(std::vector<ModeRow>& rows) {
   std::stable_sort(rows.begin(), rows.end(), [](const ModeRow& a, const ModeRow& b) { return a.freq_hz < b.freq_hz; });
