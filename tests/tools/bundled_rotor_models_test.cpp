@@ -1,9 +1,10 @@
 // Every bundled rotor model goes through the command-line chain the rotor issue names: ase-trim
 // (converged, targets met), ase-linearize (periodic model at the file's azimuths) and
 // ase-periodic --mbc --floquet. Each bundled model describes a stable rotor at its operating
-// point (aerodynamic flap damping, lag dampers below the ground-resonance band, wind-turbine
-// blades at rated wind), so every Floquet exponent must have a negative real part; the rigid
-// azimuth of a free rotor would be the exception, and none of these has one.
+// point (aerodynamic flap damping, lag dampers below the ground-resonance band, air resonance
+// 3 % below its rotor speed, wind-turbine blades at rated wind), so every Floquet exponent must
+// have a negative real part; the rigid azimuth of a free rotor would be the exception, and none of
+// these has one.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -56,7 +57,8 @@ TEST_P(BundledRotorModel, TrimsLinearizesAndGoesThroughFloquet) {
 
 INSTANTIATE_TEST_SUITE_P(Models, BundledRotorModel,
                          ::testing::Values("rotor_flap_hover", "rotor_forward_flight",
-                                           "ground_resonance", "wind_turbine_rigid"));
+                                           "ground_resonance", "wind_turbine_rigid",
+                                           "air_resonance"));
 
 }  // namespace
 }  // namespace ase
