@@ -17,22 +17,40 @@ namespace {
 constexpr double two_pi = 2.0 * std::numbers::pi;
 
 struct Problem {
-  const NonlinearModel& model;
+  const NonlinearModel& model;  // at params->start
   const Vector& w;
-  std::vector<int> var_index;  // input index of each trim variable
-  std::vector<int> out_index;  // output index of each target
+  const TrimParameters* params;  // nullptr: every trim variable is an input
+  std::vector<int> var_input;    // input index of each trim variable (-1: a parameter)
+  std::vector<int> var_param;    // parameter index of each trim variable (-1: an input)
+  std::vector<int> out_index;    // output index of each target
   std::vector<double> target_value, target_scale;
+  bool any_parameter = false;  // some trim variable is a parameter: the model is rebuilt
 };
 
 Problem make_problem(const NonlinearModel& model, const Vector& w,
                      const std::vector<std::string>& variables,
-                     const std::vector<TrimTarget>& targets) {
+                     const std::vector<TrimTarget>& targets, const TrimParameters* params) {
   if (variables.size() != targets.size())
     throw InputError("trim: " + std::to_string(variables.size()) + " trim variables for " +
                      std::to_string(targets.size()) + " targets; they must be as many");
-  Problem p{model, w, {}, {}, {}, {}};
-  for (const auto& v : variables)
-    p.var_index.push_back(require_signal(model.inputs(), v, "trim variable (input)"));
+  if (params &&
+      (params->names.size() != static_cast<size_t>(params->start.size()) || !params->build))
+    throw InputError("trim: the model parameters need one starting value per name and a builder");
+  Problem p{model, w, params, {}, {}, {}, {}, {}};
+  for (const auto& v : variables) {
+    int param = -1;
+    if (params)
+      for (size_t i = 0; i < params->names.size(); ++i)
+        if (params->names[i] == v) param = static_cast<int>(i);
+    if (param >= 0 && find_signal(model.inputs(), v) >= 0)
+      throw InputError("trim: '" + v + "' names both an input and a model parameter");
+    p.var_param.push_back(param);
+    p.var_input.push_back(param >= 0 ? -1
+                                     : require_signal(model.inputs(), v,
+                                                      params ? "trim variable (input or parameter)"
+                                                             : "trim variable (input)"));
+    p.any_parameter = p.any_parameter || param >= 0;
+  }
   for (const auto& t : targets) {
     p.out_index.push_back(require_signal(model.outputs(), t.output, "trim target (output)"));
     p.target_value.push_back(t.value);
@@ -41,10 +59,37 @@ Problem make_problem(const NonlinearModel& model, const Vector& w,
   return p;
 }
 
+// The trim variables sit in z from `offset` on, in the order of the variable list.
 Vector with_variables(Vector u, const Problem& p, const Vector& z, Eigen::Index offset) {
-  for (size_t i = 0; i < p.var_index.size(); ++i)
-    u(p.var_index[i]) = z(offset + static_cast<Eigen::Index>(i));
+  for (size_t i = 0; i < p.var_input.size(); ++i)
+    if (p.var_input[i] >= 0) u(p.var_input[i]) = z(offset + static_cast<Eigen::Index>(i));
   return u;
+}
+
+Vector parameters_of(const Problem& p, const Vector& z, Eigen::Index offset) {
+  if (!p.params) return Vector();
+  Vector v = p.params->start;
+  for (size_t i = 0; i < p.var_param.size(); ++i)
+    if (p.var_param[i] >= 0) v(p.var_param[i]) = z(offset + static_cast<Eigen::Index>(i));
+  return v;
+}
+
+// The model at the parameter values `values`: the given one unless a parameter is trimmed;
+// `holder` keeps a rebuilt model alive.
+const NonlinearModel& model_at(const Problem& p, const Vector& values,
+                               std::unique_ptr<NonlinearModel>& holder) {
+  if (!p.any_parameter) return p.model;
+  holder = p.params->build(values);
+  return *holder;
+}
+
+// Starting values of the trim variables: the inputs from u0, the parameters from their start.
+Vector initial_variables(const Problem& p, const Vector& u0) {
+  Vector v(static_cast<Eigen::Index>(p.var_input.size()));
+  for (size_t i = 0; i < p.var_input.size(); ++i)
+    v(static_cast<Eigen::Index>(i)) =
+        p.var_input[i] >= 0 ? u0(p.var_input[i]) : p.params->start(p.var_param[i]);
+  return v;
 }
 
 // Integrates one period from x0 with RK4 and returns x(T) and the period averages of the
@@ -55,11 +100,12 @@ struct Shot {
   std::vector<Vector> stations;
 };
 
-Shot shoot(const Problem& p, const Vector& x0, const Vector& u, int steps, int stations) {
-  const double T = p.model.period(), h = T / steps;
+Shot shoot(const Problem& p, const NonlinearModel& model, const Vector& x0, const Vector& u,
+           int steps, int stations) {
+  const double T = model.period(), h = T / steps;
   const OdeRhs f = [&](double t, const Vector& x) {
     Vector xd;
-    p.model.evaluate(t, x, u, p.w, &xd, nullptr);
+    model.evaluate(t, x, u, p.w, &xd, nullptr);
     return xd;
   };
   Shot s;
@@ -68,7 +114,7 @@ Shot shoot(const Problem& p, const Vector& x0, const Vector& u, int steps, int s
   const int every = stations > 0 ? steps / stations : 0;
   for (int k = 0; k < steps; ++k) {
     if (stations > 0 && k % every == 0) s.stations.push_back(x);
-    p.model.evaluate(k * h, x, u, p.w, nullptr, &y);
+    model.evaluate(k * h, x, u, p.w, nullptr, &y);
     for (size_t i = 0; i < p.out_index.size(); ++i)
       s.averages(static_cast<Eigen::Index>(i)) += y(p.out_index[i]) / steps;
     x = integrate_rk4(f, k * h, (k + 1) * h, x, 1);
@@ -132,18 +178,18 @@ Vector harmonics(const std::vector<double>& v, int n) {
 TrimResult trim_periodic(const NonlinearModel& model, const Vector& u0, const Vector& w,
                          const std::vector<std::string>& variables,
                          const std::vector<TrimTarget>& targets, const TrimOptions& o,
-                         const Vector& x_guess) {
+                         const Vector& x_guess, const TrimParameters* params) {
   if (!(model.period() > 0.0))
     throw InputError("trim_periodic: the model is time invariant; use equilibrium trim");
   if (o.steps_per_rev < 8 || o.azimuth_stations < 1 || o.steps_per_rev % o.azimuth_stations != 0)
     throw InputError("trim_periodic: steps per revolution (" + std::to_string(o.steps_per_rev) +
                      ") must be at least 8 and a multiple of the azimuth stations (" +
                      std::to_string(o.azimuth_stations) + ")");
-  const Problem p = make_problem(model, w, variables, targets);
+  const Problem p = make_problem(model, w, variables, targets, params);
   const Eigen::Index nx = model.num_states(), m = static_cast<Eigen::Index>(variables.size());
   Vector z(nx + m);
   z.head(nx) = x_guess.size() == nx ? x_guess : Vector::Zero(nx);
-  for (Eigen::Index i = 0; i < m; ++i) z(nx + i) = u0(p.var_index[static_cast<size_t>(i)]);
+  z.tail(m) = initial_variables(p, u0);
   // Held states: their slot in z carries the exchanged input instead.
   const Vector x_held = z.head(nx);
   const std::vector<std::pair<int, int>> held = held_pairs(model, o, variables);  // (state, input)
@@ -161,7 +207,9 @@ TrimResult trim_periodic(const NonlinearModel& model, const Vector& u0, const Ve
 
   auto residual = [&](const Vector& zz) {
     const Vector x0 = state_of(zz);
-    const Shot s = shoot(p, x0, input_of(zz), o.steps_per_rev, 0);
+    std::unique_ptr<NonlinearModel> rebuilt;
+    const Shot s = shoot(p, model_at(p, parameters_of(p, zz, nx), rebuilt), x0, input_of(zz),
+                         o.steps_per_rev, 0);
     Vector r(nx + m);
     r.head(nx) = s.xT - x0;
     for (Eigen::Index i = 0; i < m; ++i)
@@ -225,7 +273,11 @@ TrimResult trim_periodic(const NonlinearModel& model, const Vector& u0, const Ve
   }
   res.x0 = state_of(z);
   res.u = input_of(z);
-  const Shot s = shoot(p, res.x0, res.u, o.steps_per_rev, o.azimuth_stations);
+  res.parameters = parameters_of(p, z, nx);
+  for (Eigen::Index i = 0; i < m; ++i) res.variable_values.push_back(z(nx + i));
+  std::unique_ptr<NonlinearModel> rebuilt;
+  const Shot s = shoot(p, model_at(p, res.parameters, rebuilt), res.x0, res.u, o.steps_per_rev,
+                       o.azimuth_stations);
   res.orbit = s.stations;
   for (Eigen::Index i = 0; i < m; ++i) res.achieved.push_back(s.averages(i));
   if (!res.converged && res.message.empty()) {
@@ -240,47 +292,68 @@ TrimResult trim_periodic(const NonlinearModel& model, const Vector& u0, const Ve
 TrimResult trim_equilibrium(const NonlinearModel& model, const Vector& u0, const Vector& w,
                             const std::vector<std::string>& variables,
                             const std::vector<TrimTarget>& targets, const TrimOptions& o,
-                            const Vector& x_guess) {
-  const Problem p = make_problem(model, w, variables, targets);
+                            const Vector& x_guess, const TrimParameters* params) {
+  const Problem p = make_problem(model, w, variables, targets, params);
   const Eigen::Index nx = model.num_states(), m = static_cast<Eigen::Index>(variables.size());
-  Vector x = x_guess.size() == nx ? x_guess : Vector::Zero(nx), u = u0;
+  Vector x = x_guess.size() == nx ? x_guess : Vector::Zero(nx);
+  Vector v = initial_variables(p, u0);                                            // trim variables
   const std::vector<std::pair<int, int>> held = held_pairs(model, o, variables);  // (state, input)
+  Vector u = with_variables(u0, p, v, 0);
   TrimResult res;
   res.variables = variables;
   res.targets = targets;
-  Vector f, y;
-  for (int it = 0; it <= o.max_iterations; ++it) {
-    model.evaluate(0.0, x, u, w, &f, &y);
+  // [f; scaled target errors] of the model at the trim variables vv.
+  auto equations = [&](const Vector& vv, const Vector& xx, const Vector& uu, Vector* y_out) {
+    std::unique_ptr<NonlinearModel> rebuilt;
+    Vector f, y;
+    model_at(p, parameters_of(p, vv, 0), rebuilt).evaluate(0.0, xx, uu, w, &f, &y);
     Vector r(nx + m);
     r.head(nx) = f;
     for (Eigen::Index i = 0; i < m; ++i)
       r(nx + i) =
           (y(p.out_index[static_cast<size_t>(i)]) - p.target_value[static_cast<size_t>(i)]) /
           p.target_scale[static_cast<size_t>(i)];
-    res.history.push_back({it, f.norm(), m ? r.tail(m).cwiseAbs().maxCoeff() : 0.0});
+    if (y_out) *y_out = y;
+    return r;
+  };
+  for (int it = 0; it <= o.max_iterations; ++it) {
+    const Vector r = equations(v, x, u, nullptr);
+    res.history.push_back({it, r.head(nx).norm(), m ? r.tail(m).cwiseAbs().maxCoeff() : 0.0});
     if (r.cwiseAbs().maxCoeff() < o.tolerance) {
       res.converged = true;
       break;
     }
     if (it == o.max_iterations) break;
-    const Jacobians J = jacobians(model, 0.0, x, u, w);
+    std::unique_ptr<NonlinearModel> rebuilt;
+    const Jacobians J = jacobians(model_at(p, parameters_of(p, v, 0), rebuilt), 0.0, x, u, w);
     Matrix K(nx + m, nx + m);
     K.topLeftCorner(nx, nx) = J.A;
-    for (Eigen::Index i = 0; i < m; ++i) {
-      const int vi = p.var_index[static_cast<size_t>(i)], oi = p.out_index[static_cast<size_t>(i)];
-      K.block(0, nx + i, nx, 1) = J.B.col(vi);
+    for (Eigen::Index i = 0; i < m; ++i)
+      K.block(nx + i, 0, 1, nx) =
+          J.C.row(p.out_index[static_cast<size_t>(i)]) / p.target_scale[static_cast<size_t>(i)];
+    // Column of the input `vi` (exact), in trim-variable or held-state slot `col`.
+    auto input_column = [&](int vi, Eigen::Index col) {
+      K.block(0, col, nx, 1) = J.B.col(vi);
       for (Eigen::Index j = 0; j < m; ++j)
-        K(nx + j, nx + i) =
+        K(nx + j, col) =
             J.D(p.out_index[static_cast<size_t>(j)], vi) / p.target_scale[static_cast<size_t>(j)];
-      K.block(nx + i, 0, 1, nx) = J.C.row(oi) / p.target_scale[static_cast<size_t>(i)];
+    };
+    for (Eigen::Index i = 0; i < m; ++i) {
+      const size_t k = static_cast<size_t>(i);
+      if (p.var_input[k] >= 0) {
+        input_column(p.var_input[k], nx + i);
+        continue;
+      }
+      // A parameter: central difference of rebuilt models.
+      const double h = o.fd_relative_step * std::max(1.0, std::abs(v(i)));
+      Vector vp = v, vm = v;
+      vp(i) += h;
+      vm(i) -= h;
+      K.col(nx + i) =
+          (equations(vp, x, u, nullptr) - equations(vm, x, u, nullptr)) / (vp(i) - vm(i));
     }
     // A held state's column carries its exchanged input instead.
-    for (const auto& [hs, hi] : held) {
-      K.block(0, hs, nx, 1) = J.B.col(hi);
-      for (Eigen::Index j = 0; j < m; ++j)
-        K(nx + j, hs) =
-            J.D(p.out_index[static_cast<size_t>(j)], hi) / p.target_scale[static_cast<size_t>(j)];
-    }
+    for (const auto& [hs, hi] : held) input_column(hi, hs);
     Eigen::FullPivLU<Matrix> lu(K);
     if (!lu.isInvertible()) {
       res.message = "trim: the Newton matrix is singular at iteration " + std::to_string(it);
@@ -292,11 +365,15 @@ TrimResult trim_equilibrium(const NonlinearModel& model, const Vector& u0, const
       dz(hs) = 0.0;  // the held state stays at its guess
     }
     x += dz.head(nx);
-    for (Eigen::Index i = 0; i < m; ++i) u(p.var_index[static_cast<size_t>(i)]) += dz(nx + i);
+    v += dz.tail(m);
+    u = with_variables(u, p, v, 0);
   }
   res.x0 = x;
   res.u = u;
-  model.evaluate(0.0, x, u, w, nullptr, &y);
+  res.parameters = parameters_of(p, v, 0);
+  res.variable_values.assign(v.data(), v.data() + m);
+  Vector y;
+  equations(v, x, u, &y);
   Vector avg(m);
   for (Eigen::Index i = 0; i < m; ++i) {
     avg(i) = y(p.out_index[static_cast<size_t>(i)]);
