@@ -4,10 +4,10 @@
 #include <sstream>
 
 #include "core/error.hpp"
-#include "periodic/table_text.hpp"
 #include "periodic/fourier.hpp"
 #include "periodic/mbc.hpp"
 #include "periodic/mode_table.hpp"
+#include "periodic/table_text.hpp"
 
 namespace ase {
 namespace {
@@ -24,10 +24,11 @@ struct PointModes {
 
 // A repeated eigenvalue (the collective and differential modes of an isotropic rotor with even
 // N, say) has no preferred eigenvectors: any basis of its eigenspace is returned. To track such
-// modes, the basis is replaced by the projections of the tracks' shapes onto the eigenspace,
-// the best-represented tracks first, orthogonalized, so that MAC follows the tracks.
-void align_repeated_modes(PointModes& pm, const std::vector<ComplexVector>& track_shape) {
-  auto& modes = pm.averaged;
+// modes, the basis is replaced by the projections of reference shapes (the tracks' shapes for
+// the averaged modes, the averaged modes' shapes for the Floquet modes) onto the eigenspace, the
+// best-represented first, orthogonalized, so that MAC and the dominant DOFs follow them.
+void align_repeated_modes(std::vector<ModeRow>& modes, const SignalList& states, double rotor_speed,
+                          const std::vector<ComplexVector>& track_shape) {
   std::vector<bool> done(modes.size(), false);
   for (size_t i = 0; i < modes.size(); ++i) {
     if (done[i]) continue;
@@ -70,7 +71,7 @@ void align_repeated_modes(PointModes& pm, const std::vector<ComplexVector>& trac
     for (Eigen::Index c = 0; c < k; ++c) {
       ModeRow& r = modes[cluster[static_cast<size_t>(c)]];
       r.shape = chosen[static_cast<size_t>(c)];
-      r.dominant_dofs = dominant_dofs(r.shape, pm.states, 3, r.eigenvalue.imag(), pm.rotor_speed);
+      r.dominant_dofs = dominant_dofs(r.shape, states, 3, r.eigenvalue.imag(), rotor_speed);
     }
   }
 }
@@ -94,10 +95,12 @@ PointModes analyse(const CampbellPoint& p, const CampbellOptions& o) {
   } catch (const InputError&) {
     even = false;
   }
-  out.averaged = eigen_modes(average(m, even ? AverageRule::fourier : AverageRule::arithmetic), "mbc-average");
+  out.averaged =
+      eigen_modes(average(m, even ? AverageRule::fourier : AverageRule::arithmetic), "mbc-average");
   out.states = m.reference().states();
   out.rotor_speed = m.rotor_speed();
-  if (o.floquet && even) out.floquet = floquet_modes(floquet(m, o.floquet_options), out.states, "floquet-mbc");
+  if (o.floquet && even)
+    out.floquet = floquet_modes(floquet(m, o.floquet_options), out.states, "floquet-mbc");
   return out;
 }
 
@@ -133,18 +136,23 @@ double mac(const ComplexVector& a, const ComplexVector& b) {
   return std::norm(a.dot(b)) / (na * nb);
 }
 
-std::vector<CampbellRow> campbell(const std::vector<CampbellPoint>& points, const CampbellOptions& o) {
+std::vector<CampbellRow> campbell(const std::vector<CampbellPoint>& points,
+                                  const CampbellOptions& o) {
   std::vector<CampbellRow> rows;
   std::vector<ComplexVector> track_shape;
   SignalList first_states;
   for (size_t pi = 0; pi < points.size(); ++pi) {
     PointModes pm = analyse(points[pi], o);
-    align_repeated_modes(pm, track_shape);
+    align_repeated_modes(pm.averaged, pm.states, pm.rotor_speed, track_shape);
+    std::vector<ComplexVector> averaged_shapes;
+    for (const ModeRow& r : pm.averaged) averaged_shapes.push_back(r.shape);
+    align_repeated_modes(pm.floquet, pm.states, pm.rotor_speed, averaged_shapes);
     if (pi == 0) {
       first_states = pm.states;
     } else if (pm.states.size() != first_states.size()) {
-      throw InputError("Campbell: " + points[pi].source + " has " + std::to_string(pm.states.size()) +
-                       " states but " + points[0].source + " has " + std::to_string(first_states.size()) +
+      throw InputError("Campbell: " + points[pi].source + " has " +
+                       std::to_string(pm.states.size()) + " states but " + points[0].source +
+                       " has " + std::to_string(first_states.size()) +
                        "; all operating points need the same model structure");
     }
     const size_t nm = pm.averaged.size(), nt = track_shape.size();
@@ -154,7 +162,9 @@ std::vector<CampbellRow> campbell(const std::vector<CampbellPoint>& points, cons
     if (nt > 0) {
       Matrix macs(static_cast<Eigen::Index>(nt), static_cast<Eigen::Index>(nm));
       for (size_t t = 0; t < nt; ++t)
-        for (size_t m = 0; m < nm; ++m) macs(static_cast<Eigen::Index>(t), static_cast<Eigen::Index>(m)) = mac(track_shape[t], pm.averaged[m].shape);
+        for (size_t m = 0; m < nm; ++m)
+          macs(static_cast<Eigen::Index>(t), static_cast<Eigen::Index>(m)) =
+              mac(track_shape[t], pm.averaged[m].shape);
       const Matrix original = macs;
       std::vector<bool> track_used(nt, false);
       for (;;) {
@@ -181,8 +191,8 @@ std::vector<CampbellRow> campbell(const std::vector<CampbellPoint>& points, cons
         track_shape[static_cast<size_t>(assigned[m])] = pm.averaged[m].shape;
       }
       const ModeRow& r = pm.averaged[m];
-      rows.push_back({assigned[m] + 1, static_cast<int>(pi), points[pi].value, r.method, r.freq_hz, r.damping,
-                      r.eigenvalue, mac_of[m], low[m], r.dominant_dofs});
+      rows.push_back({assigned[m] + 1, static_cast<int>(pi), points[pi].value, r.method, r.freq_hz,
+                      r.damping, r.eigenvalue, mac_of[m], low[m], r.dominant_dofs});
     }
     // Floquet rows: one-to-one with the averaged modes of the point, greedy by decreasing MAC
     // against the averaged mode's eigenspace (so two Floquet modes of a repeated eigenvalue land
@@ -192,7 +202,8 @@ std::vector<CampbellRow> campbell(const std::vector<CampbellPoint>& points, cons
     const std::vector<ComplexMatrix> spaces = eigenspaces(pm.averaged);
     for (size_t f = 0; f < nf; ++f)
       for (size_t m = 0; m < nm; ++m)
-        fm(static_cast<Eigen::Index>(f), static_cast<Eigen::Index>(m)) = subspace_mac(pm.floquet[f].shape, spaces[m]);
+        fm(static_cast<Eigen::Index>(f), static_cast<Eigen::Index>(m)) =
+            subspace_mac(pm.floquet[f].shape, spaces[m]);
     std::vector<int> match(nf, -1);
     std::vector<double> match_mac(nf, 0.0);
     if (nm > 0) {
@@ -200,7 +211,8 @@ std::vector<CampbellRow> campbell(const std::vector<CampbellPoint>& points, cons
       Matrix left = fm;
       for (size_t f = 0; f < nf; ++f)
         for (size_t m = 0; m < nm; ++m)
-          left(static_cast<Eigen::Index>(f), static_cast<Eigen::Index>(m)) += 1e-3 * mac(pm.floquet[f].shape, pm.averaged[m].shape);
+          left(static_cast<Eigen::Index>(f), static_cast<Eigen::Index>(m)) +=
+              1e-3 * mac(pm.floquet[f].shape, pm.averaged[m].shape);
       for (size_t r = 0; r < std::min(nf, nm); ++r) {
         Eigen::Index f = 0, m = 0;
         const double best = left.maxCoeff(&f, &m);
@@ -221,9 +233,9 @@ std::vector<CampbellRow> campbell(const std::vector<CampbellPoint>& points, cons
       }
       const ModeRow& r = pm.floquet[f];
       const double bm = match_mac[f];
-      rows.push_back({match[f] >= 0 ? assigned[static_cast<size_t>(match[f])] + 1 : 0, static_cast<int>(pi),
-                      points[pi].value, r.method, r.freq_hz, r.damping, r.eigenvalue, bm,
-                      !exclusive || bm < o.mac_threshold, r.dominant_dofs});
+      rows.push_back({match[f] >= 0 ? assigned[static_cast<size_t>(match[f])] + 1 : 0,
+                      static_cast<int>(pi), points[pi].value, r.method, r.freq_hz, r.damping,
+                      r.eigenvalue, bm, !exclusive || bm < o.mac_threshold, r.dominant_dofs});
     }
   }
   return rows;
@@ -231,7 +243,8 @@ std::vector<CampbellRow> campbell(const std::vector<CampbellPoint>& points, cons
 
 std::string campbell_csv(const std::vector<CampbellRow>& rows, const std::string& parameter) {
   std::ostringstream o;
-  o << "track," << csv_field(parameter) << ",method,freq_hz,damping,mac,low_confidence,dominant_dofs,real,imag\n";
+  o << "track," << csv_field(parameter)
+    << ",method,freq_hz,damping,mac,low_confidence,dominant_dofs,real,imag\n";
   for (const auto& r : rows)
     o << r.track << ',' << number(r.value) << ',' << r.method << ',' << number(r.freq_hz) << ','
       << number(r.damping) << ',' << number(r.mac) << ',' << (r.low_confidence ? 1 : 0) << ','
@@ -249,8 +262,10 @@ std::string campbell_json(const std::vector<CampbellRow>& rows, const std::strin
       << ", \"method\": " << json_string(r.method) << ", \"freq_hz\": " << number(r.freq_hz)
       << ", \"damping\": " << number(r.damping) << ", \"mac\": " << number(r.mac)
       << ", \"low_confidence\": " << (r.low_confidence ? "true" : "false")
-      << ", \"dominant_dofs\": " << json_string(r.dominant_dofs) << ", \"real\": " << number(r.eigenvalue.real())
-      << ", \"imag\": " << number(r.eigenvalue.imag()) << "}" << (i + 1 < rows.size() ? "," : "") << "\n";
+      << ", \"dominant_dofs\": " << json_string(r.dominant_dofs)
+      << ", \"real\": " << number(r.eigenvalue.real())
+      << ", \"imag\": " << number(r.eigenvalue.imag()) << "}" << (i + 1 < rows.size() ? "," : "")
+      << "\n";
   }
   o << "]\n";
   return o.str();
