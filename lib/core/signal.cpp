@@ -32,12 +32,14 @@ StateKind state_kind_from_string(std::string_view s) {
   if (s == "none" || s.empty()) return StateKind::none;
   if (s == "displacement") return StateKind::displacement;
   if (s == "rate") return StateKind::rate;
-  throw InputError("state kind '" + std::string(s) + "': expected 'none', 'displacement' or 'rate'");
+  throw InputError("state kind '" + std::string(s) +
+                   "': expected 'none', 'displacement' or 'rate'");
 }
 
 SignalList default_signals(std::string_view prefix, int n) {
   SignalList list(static_cast<size_t>(std::max(n, 0)));
-  for (int i = 0; i < n; ++i) list[static_cast<size_t>(i)].name = std::string(prefix) + std::to_string(i + 1);
+  for (int i = 0; i < n; ++i)
+    list[static_cast<size_t>(i)].name = std::string(prefix) + std::to_string(i + 1);
   return list;
 }
 
@@ -86,12 +88,14 @@ int require_signal(const SignalList& list, std::string_view name, std::string_vi
 bool glob_match(std::string_view p, std::string_view t) {
   size_t pi = 0, ti = 0, star = std::string_view::npos, mark = 0;
   while (ti < t.size()) {
-    if (pi < p.size() && (p[pi] == '?' || p[pi] == t[ti])) {
-      ++pi;
-      ++ti;
-    } else if (pi < p.size() && p[pi] == '*') {
+    // '*' first: a pattern star is a wildcard even against a literal '*' in the name (the MBC
+    // names "flap_moment_*, collective" hold one).
+    if (pi < p.size() && p[pi] == '*') {
       star = pi++;
       mark = ti;
+    } else if (pi < p.size() && (p[pi] == '?' || p[pi] == t[ti])) {
+      ++pi;
+      ++ti;
     } else if (star != std::string_view::npos) {
       pi = star + 1;
       ti = ++mark;

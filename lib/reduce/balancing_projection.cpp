@@ -105,8 +105,12 @@ bool svd_leading(Matrix M, Select select, Svd& out) {
     out = {s, Matrix(n, 0), Matrix(0, n)};
     return true;
   }
+  // Singular values at round-off level (asked for more than the numerical rank) form a cluster
+  // at zero for which DBDSVDX's inverse iteration writes more vectors than requested (seen with
+  // LAPACK 3.11: a heap overrun with r + 1 columns): the full SVD handles them.
+  if (s(r - 1) <= n * std::numeric_limits<double>::epsilon() * s(0)) return false;
   const int ldz = 2 * n;
-  Matrix Z(ldz, r + 1);
+  Matrix Z(ldz, ldz);  // DBDSVDX asks for r + 1 columns; see above
   Vector sv(n);
   std::vector<int> iwork(static_cast<std::size_t>(12 * n));
   int found = 0;

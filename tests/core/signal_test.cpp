@@ -23,6 +23,9 @@ TEST(Signal, GlobMatch) {
   EXPECT_TRUE(glob_match("b?_flap", "b1_flap"));
   EXPECT_TRUE(glob_match("b*flap*", "b1_flap_dot"));
   EXPECT_TRUE(glob_match("a*b*c", "axxbyybzzc"));
+  // A star in the pattern matches a literal star in an MBC name too.
+  EXPECT_TRUE(glob_match("flap_moment_*", "flap_moment_*, collective"));
+  EXPECT_TRUE(glob_match("*, collective", "flap_moment_*, collective"));
   EXPECT_FALSE(glob_match("b?_flap", "b12_flap"));
   EXPECT_FALSE(glob_match("tower_*", "towe_fa"));
   EXPECT_FALSE(glob_match("", "x"));

@@ -138,25 +138,30 @@ TEST(AseReducePlants, GolandSpeedsInOneCommonBasis) {
 
 // The MBC-averaged ground-resonance rotor (Coleman's configuration): the controls and gusts
 // reach only 6 of its 20 states, so order 6 is exact, order 5 is within the bound, and asking
-// for more than the minimal order is a clear error.
+// for more than the minimal order is a clear error. The hub and root-moment loads are kept (the
+// rotor has more outputs, the root forces among them, whose round-off Hankel singular values
+// come close to the numerical-rank threshold n eps sigma_1 and would blur "minimal").
 TEST(AseReducePlants, MbcAveragedRotor) {
   const fs::path dir = test::temp_dir();
   const fs::path avg =
       averaged_rotor(test::source_dir() / "models/ground_resonance/rotor.yaml", dir);
   const StateSpace full = read_state_space(avg);
   ASSERT_EQ(full.num_states(), 20);
-  auto j = reduce_json(quoted(avg) + " --order 5 -o " + quoted(dir / "r5.yaml"));
+  const std::string loads = " --outputs 'thrust,CT,torque,hub_*,flap_moment_*'";
+  auto j = reduce_json(quoted(avg) + loads + " --order 5 -o " + quoted(dir / "r5.yaml"));
   ASSERT_FALSE(j.empty());
   EXPECT_LE(j.at("error_hinf").get<double>(), j.at("bound").get<double>() * (1 + 1e-8));
   EXPECT_GE(j.at("error_hinf").get<double>(), j.at("hsv")[5].get<double>() * (1 - 1e-8));
   const StateSpace red = read_state_space(dir / "r5.yaml");
   EXPECT_EQ(red.inputs(), full.inputs());
-  EXPECT_EQ(red.outputs(), full.outputs());
-  j = reduce_json(quoted(avg) + " --order 6 -o " + quoted(dir / "r6.yaml"));
+  ASSERT_EQ(red.num_outputs(), 11);  // thrust, CT, torque, 4 hub loads, 4 root flap moments
+  for (int i = 0; i < red.num_outputs(); ++i)
+    EXPECT_GE(find_signal(full.outputs(), red.outputs()[static_cast<size_t>(i)].name), 0);
+  j = reduce_json(quoted(avg) + loads + " --order 6 -o " + quoted(dir / "r6.yaml"));
   ASSERT_FALSE(j.empty());
   EXPECT_LT(j.at("error_hinf").get<double>(), 1e-6 * j.at("hsv")[0].get<double>());
-  const auto r =
-      test::run_tool("ase-reduce", quoted(avg) + " --order 8 -o " + quoted(dir / "r8.yaml"));
+  const auto r = test::run_tool("ase-reduce",
+                                quoted(avg) + loads + " --order 8 -o " + quoted(dir / "r8.yaml"));
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_THAT(r.err, HasSubstr("larger than the minimal order 6"));
   EXPECT_FALSE(fs::exists(dir / "r8.yaml"));
