@@ -9,6 +9,7 @@
 #include "core/linearize.hpp"
 #include "io/model_file.hpp"
 #include "rotor/rotor_file.hpp"
+#include "rotor/rotor_linearization.hpp"
 #include "support/operating_overrides.hpp"
 #include "support/tool_main.hpp"
 
@@ -26,7 +27,9 @@ int main(int argc, char** argv) {
   bool fd = false, direct = false, open_loop = false;
   app.add_option("MODEL", model_path, "model file")->required();
   app.add_option("--azimuths", azimuths,
-                 "azimuth stations per revolution (default: the model file's)")
+                 "azimuth stations per revolution (default: the model file's); the model is "
+                 "linearized at the midpoints too, and too few stations for the harmonics of "
+                 "the coefficients are an error (linearize.aliasing_tolerance, docs/rotor.md)")
       ->check(CLI::Range(2, 100000));
   app.add_option("--at", at,
                  "operating point: V=137,rho=1.225 (aeroelastic) or "
@@ -91,11 +94,9 @@ int main(int argc, char** argv) {
     for (const auto& w : airfoil_coverage_warnings(rt))
       std::cerr << "ase-linearize: warning: " << w << "\n";
     if (!rt.trim.converged) throw NumericalError(model_path + ": " + rt.trim.message);
-    const RotorModel model(rt.rotor);
     LinearizationOptions lo;
     lo.finite_differences = fd;
-    PeriodicStateSpace lin =
-        linearize_periodic(model, rt.trim.orbit, rt.trim.u, Vector::Zero(3), lo);
+    const PeriodicStateSpace lin = linearize_trimmed_rotor(spec, rt, lo);
     write_model(lin, output);
     std::cout << "ase-linearize: " << spec.name << " trimmed and linearized at " << spec.azimuths
               << " azimuths: " << lin.reference().num_states() << " states, "

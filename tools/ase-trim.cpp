@@ -15,8 +15,9 @@
 int main(int argc, char** argv) {
   using namespace ase;
   CLI::App app{
-      "Trims a rotor model: finds the periodic orbit and the controls that meet the\n"
-      "period-averaged targets of the model file (docs/rotor.md)."};
+      "Trims a rotor model: finds the periodic orbit and the trim variables (controls, and\n"
+      "the shaft angle for a propulsive trim) that meet the period-averaged targets of the\n"
+      "model file (docs/rotor.md, \"Trim variables and targets\")."};
   app.name("ase-trim");
   tool::setup_app(app, "ase-trim models/rotor_forward_flight/rotor.yaml --format json");
   std::string model_path, format = "table", at, output;
@@ -56,8 +57,9 @@ int main(int argc, char** argv) {
          ++i)  // with the speed DOF also the balancing torque
       j["controls"][model.inputs()[i].name] = r.u(static_cast<Eigen::Index>(i));
     j["trim_variables"] = nlohmann::ordered_json::object();
-    for (const auto& v : r.variables)
-      j["trim_variables"][v] = r.u(require_signal(model.inputs(), v, "input"));
+    for (size_t i = 0; i < r.variables.size(); ++i)
+      j["trim_variables"][r.variables[i]] = r.variable_values[i];
+    if (!rt.rotor.wind_turbine) j["shaft_angle"] = rt.rotor.shaft_angle;
     j["targets"] = nlohmann::ordered_json::object();
     for (size_t i = 0; i < r.targets.size(); ++i)
       j["targets"][r.targets[i].output] = {{"value", r.achieved[i]},
@@ -101,6 +103,8 @@ int main(int argc, char** argv) {
         out << "  " << k << " = " << v.get<double>() << " "
             << model.inputs()[static_cast<size_t>(require_signal(model.inputs(), k, "input"))].unit
             << "\n";
+      if (j.contains("shaft_angle"))
+        out << "  shaft_angle = " << j["shaft_angle"].get<double>() << " rad\n";
       for (const auto& [k, v] : j["targets"].items())
         out << "  target " << k << ": " << v["value"].get<double>() << " (wanted "
             << v["target"].get<double>() << ")\n";

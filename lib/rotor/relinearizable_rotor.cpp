@@ -5,10 +5,10 @@
 #include <algorithm>
 
 #include "core/error.hpp"
-#include "core/linearize.hpp"
 #include "periodic/fourier.hpp"
 #include "periodic/mbc.hpp"
 #include "rotor/rotor_file.hpp"
+#include "rotor/rotor_linearization.hpp"
 
 namespace ase {
 namespace {
@@ -59,10 +59,7 @@ class RotorRelinearizable final : public RelinearizableModel {
     sample_trim_at_linearization_azimuths(spec);  // as ase-linearize does
     const RotorTrim rt = trim_rotor(spec);
     if (!rt.trim.converged) throw NumericalError(where() + ": " + rt.trim.message);
-    const RotorModel model(rt.rotor);
-    const PeriodicStateSpace periodic =
-        linearize_periodic(model, rt.trim.orbit, rt.trim.u,
-                           Vector::Zero(static_cast<Eigen::Index>(model.disturbances().size())));
+    const PeriodicStateSpace periodic = linearize_trimmed_rotor(spec, rt);
     const PeriodicStateSpace transformed = mbc(periodic);
     StateSpace averaged = average(transformed);
     // Exact when the MBC model is time invariant (an isotropic rotor of N >= 3 blades in axial

@@ -162,6 +162,36 @@ void read_elastic_blades(const Reader& r, RotorParameters& p) {
   p.elastic = spec;
 }
 
+// Rotor parameters that can be trim variables (with the file's trim.variables, beside the
+// inputs), in the order of TrimParameters::names.
+struct TrimParameterField {
+  const char* name;
+  double RotorParameters::*field;
+  bool helicopter_only;  // sets how the freestream meets the disk; a wind turbine has wind and yaw
+};
+const std::vector<TrimParameterField>& rotor_trim_parameter_fields() {
+  static const std::vector<TrimParameterField> fields{
+      {"shaft_angle", &RotorParameters::shaft_angle, true}};
+  return fields;
+}
+
+TrimParameters rotor_trim_parameters(const RotorParameters& rotor) {
+  TrimParameters t;
+  const auto& fields = rotor_trim_parameter_fields();
+  t.start.resize(static_cast<Eigen::Index>(fields.size()));
+  for (size_t i = 0; i < fields.size(); ++i) {
+    t.names.push_back(fields[i].name);
+    t.start(static_cast<Eigen::Index>(i)) = rotor.*fields[i].field;
+  }
+  t.build = [rotor](const Vector& values) {
+    RotorParameters p = rotor;
+    const auto& f = rotor_trim_parameter_fields();
+    for (size_t i = 0; i < f.size(); ++i) p.*f[i].field = values(static_cast<Eigen::Index>(i));
+    return std::make_unique<RotorModel>(p);
+  };
+  return t;
+}
+
 }  // namespace
 
 std::vector<std::string> airfoil_coverage_warnings(const RotorTrim& rt, int max_lines) {
@@ -236,7 +266,7 @@ RotorSpec read_rotor_spec(const fs::path& path) {
               "air_density", "wind_speed", "wind_shear", "hub_height", "yaw", "axial_induction"});
   check_keys(r, "/controls", {"theta0", "theta1c", "theta1s", "engine_torque", "generator_torque"});
   check_keys(r, "/trim", {"variables", "targets", "steps_per_rev", "max_iterations", "tolerance"});
-  check_keys(r, "/linearize", {"azimuths"});
+  check_keys(r, "/linearize", {"azimuths", "aliasing_tolerance"});
   RotorSpec s;
   s.source = path;
   s.name = r.text("/name", path.stem().string());
@@ -375,15 +405,41 @@ RotorSpec read_rotor_spec(const fs::path& path) {
   s.trim_options.max_iterations = r.integer("/trim/max_iterations", s.trim_options.max_iterations);
   s.trim_options.tolerance = r.number("/trim/tolerance", s.trim_options.tolerance);
   s.azimuths = r.integer("/linearize/azimuths", s.azimuths);
+  if (s.azimuths < 2)
+    r.fail("/linearize/azimuths", "found " + std::to_string(s.azimuths) + ", expected at least 2");
+  s.aliasing_tolerance = r.number("/linearize/aliasing_tolerance", s.aliasing_tolerance);
+  if (!(s.aliasing_tolerance > 0))
+    r.fail("/linearize/aliasing_tolerance",
+           "found " + format_double(s.aliasing_tolerance) + ", expected a positive number");
+  std::unique_ptr<RotorModel> probe;
   try {
     p.validate();
-    RotorModel probe(p);
-    for (const auto& v : s.trim_variables)
-      require_signal(probe.inputs(), v, "trim variable (input)");
+    probe = std::make_unique<RotorModel>(p);
     for (const auto& tt : s.trim_targets)
-      require_signal(probe.outputs(), tt.output, "trim target (output)");
+      require_signal(probe->outputs(), tt.output, "trim target (output)");
   } catch (const InputError& e) {
     throw InputError(path.string() + ": " + e.what());
+  }
+  // Trim variables: inputs, or the rotor parameters of rotor_trim_parameter_fields().
+  for (size_t i = 0; i < s.trim_variables.size(); ++i) {
+    const std::string &v = s.trim_variables[i], ptr = "/trim/variables/" + std::to_string(i);
+    if (find_signal(probe->inputs(), v) >= 0) continue;
+    std::string expected;
+    for (const auto& in : probe->inputs()) expected += in.name + ", ";
+    bool parameter = false;
+    for (const auto& f : rotor_trim_parameter_fields()) {
+      if (f.helicopter_only && p.wind_turbine) {
+        if (v == f.name)
+          r.fail(ptr, "found '" + v +
+                          "', a helicopter-rotor trim variable (a wind turbine's freestream is "
+                          "set by wind_speed and yaw)");
+        continue;
+      }
+      parameter = parameter || v == f.name;
+      expected += std::string("the parameter ") + f.name + ", ";
+    }
+    if (!parameter)
+      r.fail(ptr, "found '" + v + "', expected one of " + expected.substr(0, expected.size() - 2));
   }
   if (s.trim_variables.size() != s.trim_targets.size())
     r.fail("/trim", std::to_string(s.trim_variables.size()) + " variables for " +
@@ -409,8 +465,11 @@ void apply_override(RotorSpec& s, const std::string& name, double v) {
     s.controls(1) = v;
   else if (name == "theta1s")
     s.controls(2) = v;
-  else if (name == "azimuths")
+  else if (name == "azimuths") {
+    if (!(v >= 2) || v != std::floor(v))
+      throw InputError("--at: azimuths = " + format_double(v) + ", expected a whole number >= 2");
     s.azimuths = static_cast<int>(v);
+  }
   else if (p.rotor_speed_dof && name == p.torque_input_name())
     s.controls(3) = v;
   else if (p.wind_turbine && name == "wind_speed")
@@ -429,13 +488,6 @@ void apply_override(RotorSpec& s, const std::string& name, double v) {
         "wind_shear, yaw, axial_induction; with rotor.drivetrain also engine_torque or "
         "generator_torque)");
   p.validate();
-}
-
-void sample_trim_at_linearization_azimuths(RotorSpec& spec) {
-  const int n = spec.azimuths;
-  TrimOptions& o = spec.trim_options;
-  if (o.steps_per_rev % n != 0) o.steps_per_rev = n * ((o.steps_per_rev + n - 1) / n);
-  o.azimuth_stations = n;
 }
 
 RotorTrim trim_rotor(const RotorSpec& spec) {
@@ -457,8 +509,13 @@ RotorTrim trim_rotor(const RotorSpec& spec) {
   double unknown_prev = 0.0, h_prev = 0.0;
   for (int it = 0; it < 60; ++it) {
     RotorModel model(out.rotor);
+    // Trimmed parameters (the shaft angle): the model is rebuilt from a copy of these settings.
+    const TrimParameters params = rotor_trim_parameters(out.rotor);
     out.trim = trim_periodic(model, u, Vector::Zero(3), spec.trim_variables, spec.trim_targets,
-                             spec.trim_options, x_guess);
+                             spec.trim_options, x_guess, &params);
+    for (size_t i = 0; i < params.names.size(); ++i)
+      out.rotor.*rotor_trim_parameter_fields()[i].field =
+          out.trim.parameters(static_cast<Eigen::Index>(i));
     out.inflow_iterations = it + 1;
     out.newton_iterations += static_cast<int>(out.trim.history.size()) - 1;
     if (spec.inflow != InflowModel::momentum || !out.trim.converged) return out;

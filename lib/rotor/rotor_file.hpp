@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "periodic/sampling_check.hpp"
 #include "rotor/rotor_model.hpp"
 #include "rotor/trim.hpp"
 
@@ -30,6 +31,9 @@ struct RotorSpec {
   std::vector<TrimTarget> trim_targets;
   TrimOptions trim_options;
   int azimuths = 36;  ///< linearization stations per revolution
+  /// Largest relative miss of the stations' Fourier interpolation at the midpoints
+  /// (rotor_linearization.hpp): more means too few stations for the harmonics present.
+  double aliasing_tolerance = kDefaultAliasingTolerance;
   std::filesystem::path source;
 };
 
@@ -51,11 +55,6 @@ struct RotorTrim {
   int inflow_iterations = 0;
   int newton_iterations = 0;  ///< over all inflow iterations
 };
-
-/// Samples the trimmed orbit at the linearization stations: trim_options.azimuth_stations =
-/// azimuths, steps_per_rev rounded up to a multiple of it (the trim returns the orbit at those
-/// steps). What ase-linearize and the rotor re-linearizer do before trim_rotor().
-void sample_trim_at_linearization_azimuths(RotorSpec& spec);
 
 /// Trims the rotor: periodic trim of the controls to the targets, wrapped in a fixed-point
 /// iteration on the momentum inflow when InflowModel::momentum; with Pitt-Peters the inflow

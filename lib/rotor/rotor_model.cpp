@@ -66,11 +66,6 @@ VectorT<T> solve_small(Eigen::Matrix<T, Eigen::Dynamic, Eigen::Dynamic> M, Vecto
   return x;
 }
 
-void require(bool ok, const std::string& name, double value, const std::string& expected) {
-  if (!ok)
-    throw InputError("rotor: " + name + " = " + std::to_string(value) + ", expected " + expected);
-}
-
 Signal make_signal(std::string name, std::string unit, std::string description,
                    Frame frame = Frame::fixed, int blade = 0) {
   Signal s;
@@ -83,108 +78,6 @@ Signal make_signal(std::string name, std::string unit, std::string description,
 }
 
 }  // namespace
-
-void RotorParameters::validate() const {
-  require(num_blades >= 1, "num_blades", num_blades, "at least 1");
-  require(radius > 0, "radius", radius, "a positive length (m)");
-  require(hinge_offset >= 0 && hinge_offset < radius, "hinge_offset", hinge_offset,
-          "between 0 and the radius (m); negative hinge offsets are not physical");
-  require(blade_mass_per_length > 0, "blade_mass_per_length", blade_mass_per_length,
-          "a positive mass (kg/m)");
-  require(flap_spring >= 0, "flap_spring", flap_spring, ">= 0 (N m/rad)");
-  require(flap_damper >= 0, "flap_damper", flap_damper, ">= 0 (N m s/rad)");
-  require(lag_spring >= 0, "lag_spring", lag_spring, ">= 0 (N m/rad)");
-  require(lag_damper >= 0, "lag_damper", lag_damper, ">= 0 (N m s/rad)");
-  require(air_density >= 0, "air_density", air_density, ">= 0 (kg/m^3)");
-  require(chord > 0, "chord", chord, "a positive length (m)");
-  if (airfoil) {
-    if (aero != BladeAero::nonlinear)
-      throw InputError(
-          "rotor: an airfoil table needs aero: nonlinear (the linear form has no angle of attack)");
-    airfoil->validate();
-    require(speed_of_sound > 0, "speed_of_sound", speed_of_sound, "a positive speed (m/s)");
-  }
-  require(tip_loss > 0 && tip_loss <= 1, "tip_loss", tip_loss, "in (0, 1]");
-  require(quadrature_points >= 2 && quadrature_points <= 64, "quadrature_points", quadrature_points,
-          "2 to 64");
-  require(rotor_speed > 0, "rotor_speed", rotor_speed, "a positive rotor speed (rad/s)");
-  require(advance_ratio >= 0, "advance_ratio", advance_ratio, ">= 0");
-  if (wind_turbine) {
-    require(wind_speed > 0, "wind_speed", wind_speed,
-            "a positive wind speed (m/s) in wind-turbine mode");
-    require(advance_ratio == 0, "advance_ratio", advance_ratio,
-            "0 in wind-turbine mode (the wind is set by wind_speed and yaw)");
-    require(inflow_ratio == 0, "inflow_ratio", inflow_ratio,
-            "0 in wind-turbine mode (the induction is axial_induction)");
-    require(axial_induction >= 0 && axial_induction < 0.5, "axial_induction", axial_induction,
-            "in [0, 0.5)");
-    require(std::abs(yaw) < pi / 2, "yaw", yaw, "a misalignment below pi/2 rad");
-    require(wind_shear == 0 || hub_height > radius, "hub_height", hub_height,
-            "above the blade tips (> radius, m) when wind_shear is set");
-  }
-  if (dynamic_inflow)
-    require(!wind_turbine, "dynamic_inflow", 1,
-            "a helicopter rotor (Pitt-Peters inflow has no wind-turbine mode)");
-  if (hub) {
-    require(hub_mass > 0, "hub_mass", hub_mass, "a positive mass (kg) when the hub moves");
-    require(hub_spring_x >= 0 && hub_spring_y >= 0, "hub_spring",
-            std::min(hub_spring_x, hub_spring_y), ">= 0 (N/m)");
-    require(hub_damper_x >= 0 && hub_damper_y >= 0, "hub_damper",
-            std::min(hub_damper_x, hub_damper_y), ">= 0 (N s/m)");
-  }
-  require(hub_inertia >= 0, "hub_inertia", hub_inertia, ">= 0 (kg m^2)");
-  if (shaft_tilt) {
-    require(pivot_distance >= 0, "shaft pivot_distance", pivot_distance,
-            ">= 0 (m, the pivot below the hub)");
-    require(body_inertia_roll > 0, "shaft inertia_roll", body_inertia_roll,
-            "a positive inertia about the pivot (kg m^2)");
-    require(body_inertia_pitch > 0, "shaft inertia_pitch", body_inertia_pitch,
-            "a positive inertia about the pivot (kg m^2)");
-    require(shaft_spring_roll >= 0, "shaft spring_roll", shaft_spring_roll, ">= 0 (N m/rad)");
-    require(shaft_spring_pitch >= 0, "shaft spring_pitch", shaft_spring_pitch, ">= 0 (N m/rad)");
-    require(shaft_damper_roll >= 0, "shaft damper_roll", shaft_damper_roll, ">= 0 (N m s/rad)");
-    require(shaft_damper_pitch >= 0, "shaft damper_pitch", shaft_damper_pitch, ">= 0 (N m s/rad)");
-  }
-  if (rotor_speed_dof)
-    require(hub_inertia > 0, "hub_inertia", hub_inertia,
-            "a positive inertia (kg m^2) with the rotor-speed DOF");
-  if (drivetrain) {
-    require(rotor_speed_dof, "drivetrain", 1, "the rotor-speed DOF (rotor_speed_dof) as well");
-    require(drive_inertia > 0, "drivetrain drive_inertia", drive_inertia,
-            "a positive inertia (kg m^2)");
-    require(shaft_stiffness > 0, "drivetrain shaft_stiffness", shaft_stiffness,
-            "a positive stiffness (N m/rad)");
-    require(shaft_damping >= 0, "drivetrain shaft_damping", shaft_damping, ">= 0 (N m s/rad)");
-  }
-  if (elastic &&
-      (lag || flap_spring != 0 || flap_damper != 0 || lag_spring != 0 || lag_damper != 0))
-    throw InputError(
-        "rotor: elastic blades take their root springs and lag motion from the beam model; "
-        "lag, flap_spring, flap_damper, lag_spring and lag_damper are rigid-blade settings "
-        "(found " +
-        std::string(lag ? "lag: true" : "a hinge spring or damper") + ")");
-  if (elastic && (shaft_tilt || rotor_speed_dof))
-    throw InputError(
-        "rotor: elastic blades with shaft pitch/roll or the rotor-speed DOF are not modelled yet "
-        "(the elastic blade loads assume a constant rotor speed about a fixed shaft); use rigid "
-        "blades for air resonance and drivetrain studies");
-}
-
-double RotorParameters::flap_inertia() const {
-  const double L = radius - hinge_offset;
-  return blade_mass_per_length * L * L * L / 3.0;
-}
-
-double RotorParameters::lock_number() const {
-  const double L = radius - hinge_offset;
-  return air_density * lift_slope * chord * L * L * L * L / flap_inertia();
-}
-
-double RotorParameters::flap_frequency_per_rev() const {
-  const double L = radius - hinge_offset;
-  return std::sqrt(1.0 + 1.5 * hinge_offset / L +
-                   flap_spring / (flap_inertia() * rotor_speed * rotor_speed));
-}
 
 RotorModel::RotorModel(RotorParameters p) : p_(std::move(p)) {
   p_.validate();
@@ -294,6 +187,50 @@ RotorModel::RotorModel(RotorParameters p) : p_(std::move(p)) {
   if (p_.drivetrain)
     outputs_.push_back(make_signal(
         "shaft_torque", "N*m", "torque the rotor puts into the drive shaft (spring and damper)"));
+  if (p_.lag || p_.elastic)
+    for (int b = 1; b <= N; ++b)
+      outputs_.push_back(
+          make_signal("lag_moment_" + std::to_string(b), "N*m",
+                      "blade " + std::to_string(b) +
+                          (p_.elastic ? " root lag bending moment, positive bending the blade back"
+                                      : " lag hinge spring and damper moment"),
+                      Frame::rotating, b));
+  // Blade root forces in the rotating frame (the rotating-frame hub loads; their sums over the
+  // blades, turned to the hub axes, are hub_force_x/y and the thrust's hinge-shear part).
+  for (int b = 1; b <= N; ++b) {
+    const std::string blade = "blade " + std::to_string(b) + " ";
+    outputs_.push_back(make_signal("root_radial_force_" + std::to_string(b), "N",
+                                   blade + "root force on the hub, radial outward", Frame::rotating,
+                                   b));
+    outputs_.push_back(make_signal("root_inplane_shear_" + std::to_string(b), "N",
+                                   blade + "root in-plane shear on the hub, against the rotation",
+                                   Frame::rotating, b));
+    outputs_.push_back(make_signal("root_vertical_shear_" + std::to_string(b), "N",
+                                   blade + "root vertical shear on the hub, up the shaft",
+                                   Frame::rotating, b));
+  }
+  if (!p_.elastic) {
+    // Fixed-frame flap coordinates: their period averages are the coning and the tip-path-plane
+    // tilt (the first flap harmonics), the CAMRAD-style flapping trim targets.
+    outputs_.push_back(make_signal("beta_0", "rad", "coning, (1/N) sum beta_b"));
+    outputs_.push_back(make_signal(
+        "beta_1c", "rad", "tip-path-plane tilt aft (downstream), (2/N) sum beta_b cos psi_b"));
+    outputs_.push_back(make_signal(
+        "beta_1s", "rad", "tip-path-plane tilt to the advancing side, (2/N) sum beta_b sin psi_b"));
+  }
+  if (!p_.wind_turbine) {
+    outputs_.push_back(make_signal("inflow_ratio", "",
+                                   "mean inflow ratio through the disk, positive down (given, or "
+                                   "lambda_f + lambda_0 with Pitt-Peters)"));
+    // Wind axes: x_w downstream along the freestream, z_w up; the shaft is tilted forward by
+    // alpha_s, so z_hub = (-sin alpha_s, 0, cos alpha_s) and x_hub = (cos alpha_s, 0, sin
+    // alpha_s) in wind axes.
+    outputs_.push_back(make_signal(
+        "lift", "N", "rotor force normal to the freestream, up (hub forces in wind axes)"));
+    outputs_.push_back(
+        make_signal("propulsive_force", "N",
+                    "rotor force along the flight direction, forward (minus the wind-axis drag)"));
+  }
 }
 
 double RotorModel::period() const { return 2.0 * pi / p_.rotor_speed; }
@@ -308,6 +245,7 @@ OperatingPoint RotorModel::operating_point() const {
   op.set(op::rotor_speed, p_.rotor_speed, "rad/s");
   op.set("advance_ratio", p_.advance_ratio, "");
   op.set("inflow_ratio", p_.inflow_ratio, "");
+  if (!p_.wind_turbine) op.set("shaft_angle", p_.shaft_angle, "rad");
   op.set(op::density, p_.air_density, "kg/m^3");
   if (p_.wind_turbine) {
     op.set(op::wind_speed, p_.wind_speed, "m/s");
@@ -384,7 +322,9 @@ void RotorModel::evaluate_all(double t, const VectorT<T>& q, const VectorT<T>& q
   VectorT<T> r = VectorT<T>::Constant(nq_, zero);
   Vec3<T> hub_force = Vec3<T>::Constant(zero), hub_moment = Vec3<T>::Constant(zero);
   T thrust = zero, torque = zero, moment_1c = zero, moment_1s = zero;
-  VectorT<T> flap_moment(N);
+  VectorT<T> flap_moment(N), lag_moment(N);
+  Eigen::Matrix<T, 3, Eigen::Dynamic> root_force(3, N);  // column b: on the hub, rotating frame
+  Vec3<T> flap_coordinates = Vec3<T>::Constant(zero);    // sum of beta_b (1, cos psi_b, sin psi_b)
   Vec3<T> support_force = Vec3<T>::Constant(zero),
           support_moment = Vec3<T>::Constant(zero);  // body axes
 
@@ -433,6 +373,7 @@ void RotorModel::evaluate_all(double t, const VectorT<T>& q, const VectorT<T>& q
       for (int i = 0; i < nm; ++i) r(i * N + b) = L.residual(i);
       const Vec3<T> F_root = L.F_aero - L.F_inertia, hinge(zero + e, zero, zero);
       hub_force = hub_force + frame.to_body(F_root);
+      root_force.col(b) = F_root;
       hub_moment = hub_moment + frame.to_body(Vec3<T>(hinge.cross(F_root) + L.M_root));
       if (p_.hub) {
         const Vec3<T> F_hub = frame.to_nominal(Vec3<T>(L.F_inertia - L.F_aero));
@@ -442,6 +383,7 @@ void RotorModel::evaluate_all(double t, const VectorT<T>& q, const VectorT<T>& q
       thrust = thrust + L.F_aero(2);
       torque = torque + (-L.M_aero(2));
       flap_moment(b) = -L.M_root(1);  // root flap bending moment, positive bending the blade up
+      lag_moment(b) = -L.M_root(2);   // root lag bending moment, positive bending it back
       continue;
     }
     const T beta = q(b), beta_d = qd(b), beta_dd = qdd(b);
@@ -493,6 +435,7 @@ void RotorModel::evaluate_all(double t, const VectorT<T>& q, const VectorT<T>& q
     const Vec3<T> M_hub_b = hinge.cross(F_hinge) - Vec3<T>(zero, Mflap, Mlag);
     // Rotating -> hub (shaft) axes.
     hub_force = hub_force + frame.to_body(F_hinge);
+    root_force.col(b) = F_hinge;
     hub_moment = hub_moment + frame.to_body(M_hub_b);
     if (p_.hub) {
       const Vec3<T> F_hub = frame.to_nominal(Vec3<T>(F_inertia - F_aero));
@@ -502,6 +445,8 @@ void RotorModel::evaluate_all(double t, const VectorT<T>& q, const VectorT<T>& q
     thrust = thrust + (F_aero(2));
     torque = torque + (-M_aero(2));
     flap_moment(b) = Mflap;
+    lag_moment(b) = Mlag;
+    flap_coordinates = flap_coordinates + Vec3<T>(beta, beta * cp, beta * sp);
     if (support) {
       // Inertia minus aerodynamic loads of the blade on the support, for Kane's equations of the
       // shaft angles and the azimuth (the hinge springs are internal to blade and hub).
@@ -557,6 +502,24 @@ void RotorModel::evaluate_all(double t, const VectorT<T>& q, const VectorT<T>& q
     Eigen::Index k = 7 + N + (pp ? 2 : 0);
     if (spd) (*out)(k++) = phi_d + Om;
     if (p_.drivetrain) (*out)(k++) = shaft_torque;
+    if (p_.lag || elastic_)
+      for (int b = 0; b < N; ++b) (*out)(k++) = lag_moment(b);
+    for (int b = 0; b < N; ++b) {
+      (*out)(k++) = root_force(0, b);
+      (*out)(k++) = -root_force(1, b);
+      (*out)(k++) = root_force(2, b);
+    }
+    if (!elastic_) {
+      (*out)(k++) = flap_coordinates(0) * (1.0 / N);
+      (*out)(k++) = flap_coordinates(1) * (2.0 / N);
+      (*out)(k++) = flap_coordinates(2) * (2.0 / N);
+    }
+    if (!p_.wind_turbine) {
+      (*out)(k++) = pp ? T(lambda_given + (*inflow)(0)) : T(zero + p_.inflow_ratio);
+      const double ca = std::cos(p_.shaft_angle), sa = std::sin(p_.shaft_angle);
+      (*out)(k++) = hub_force(2) * ca + hub_force(0) * sa;
+      (*out)(k++) = hub_force(2) * sa - hub_force(0) * ca;
+    }
   }
   if (inflow_forcing)
     *inflow_forcing =

@@ -2,6 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <numbers>
+#include <string>
+
 #include "core/error.hpp"
 #include "core/linearize.hpp"
 #include "rotor_fixtures.hpp"
@@ -47,6 +51,55 @@ TEST(RotorModel, AutoDiffAndFiniteDifferenceJacobiansAgree) {
   ASSERT_TRUE(m.exact_jacobians(t, x, u, w, &ad));
   fd = finite_difference_jacobians(m, t, x, u, w);
   test::expect_jacobians_agree(ad, fd, 1e-6);
+}
+
+// The load outputs agree with one another at an arbitrary state of the coupled rotor: the
+// rotating-frame root forces of the blades, turned to hub axes by psi_b, sum to hub_force_x/y;
+// the fixed-frame flap coordinates are the multiblade sums of the flap states; the wind-axis
+// lift and propulsive force are the hub forces turned by the shaft angle; lag_moment_b is the lag
+// hinge spring and damper moment.
+TEST(RotorModel, LoadOutputsAreConsistent) {
+  RotorParameters p = coupled_rotor();
+  p.shaft_angle = 0.07;
+  RotorModel m(p);
+  const int N = p.num_blades;
+  Vector x(20);
+  for (int i = 0; i < 20; ++i) x(i) = 0.02 * std::sin(1.3 * i + 0.4);
+  Vector u(3);
+  u << 0.12, 0.02, -0.03;
+  Vector y;
+  const double t = 0.037;
+  m.evaluate(t, x, u, Vector::Zero(3), nullptr, &y);
+  auto out = [&](const std::string& name) {
+    return y(require_signal(m.outputs(), name, "output"));
+  };
+  double fx = 0, fy = 0, b0 = 0, b1c = 0, b1s = 0;
+  for (int b = 1; b <= N; ++b) {
+    const double psi = p.rotor_speed * t + 2 * std::numbers::pi * (b - 1) / N;
+    const std::string k = std::to_string(b);
+    const double radial = out("root_radial_force_" + k), inplane = out("root_inplane_shear_" + k);
+    fx += radial * std::cos(psi) + inplane * std::sin(psi);
+    fy += radial * std::sin(psi) - inplane * std::cos(psi);
+    const double beta = x(b - 1);
+    b0 += beta / N;
+    b1c += 2.0 * beta * std::cos(psi) / N;
+    b1s += 2.0 * beta * std::sin(psi) / N;
+    const double zeta = x(N + b - 1), zeta_d = x(10 + N + b - 1);
+    EXPECT_NEAR(out("lag_moment_" + k), p.lag_spring * zeta + p.lag_damper * zeta_d, 1e-9);
+    EXPECT_GT(radial, 0.0);  // centrifugal
+  }
+  const double scale = std::abs(out("thrust")) + 1.0;
+  EXPECT_NEAR(out("hub_force_x"), fx, 1e-10 * scale);
+  EXPECT_NEAR(out("hub_force_y"), fy, 1e-10 * scale);
+  EXPECT_NEAR(out("beta_0"), b0, 1e-15);
+  EXPECT_NEAR(out("beta_1c"), b1c, 1e-15);
+  EXPECT_NEAR(out("beta_1s"), b1s, 1e-15);
+  double fz = 0;
+  for (int b = 1; b <= N; ++b) fz += out("root_vertical_shear_" + std::to_string(b));
+  const double ca = std::cos(p.shaft_angle), sa = std::sin(p.shaft_angle);
+  EXPECT_NEAR(out("lift"), fz * ca + out("hub_force_x") * sa, 1e-10 * scale);
+  EXPECT_NEAR(out("propulsive_force"), fz * sa - out("hub_force_x") * ca, 1e-10 * scale);
+  EXPECT_EQ(out("inflow_ratio"), p.inflow_ratio);
 }
 
 // CAMRAD's second-order matrices (A2, A1, A0) give the same first-order model as the direct

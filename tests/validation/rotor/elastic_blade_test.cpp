@@ -176,11 +176,14 @@ TEST(ElasticBlade, StiffPinnedFlapLagRotorOnAMovingHubEqualsTheRigidRotor) {
   const StateSpace lr = linearize(mr, 0.01, x, u, w), le = linearize(me, 0.01, x, u, w);
   Matrix Ce = le.C();
   for (int i : {0, 1, 2, 3, 4, 5, 8, 9, 10, 11, 12, 13}) Ce.col(i) *= 4.7;
-  ASSERT_EQ(lr.C().rows(), Ce.rows());
-  for (Eigen::Index k = 0; k < Ce.rows(); ++k)
-    EXPECT_LT((Ce.row(k) - lr.C().row(k)).norm(), 1e-4 * lr.C().row(k).norm() + 1e-6)
-        << mr.outputs()[static_cast<size_t>(k)].name;
-  EXPECT_LT((le.D() - lr.D()).norm(), 1e-4 * lr.D().norm());
+  // Every elastic output (the rigid rotor has the flap coordinates beta_0/1c/1s besides) by name,
+  // root lag moments and root forces included.
+  for (Eigen::Index k = 0; k < Ce.rows(); ++k) {
+    const std::string& name = me.outputs()[static_cast<size_t>(k)].name;
+    const int kr = require_signal(mr.outputs(), name, "rigid-rotor output");
+    EXPECT_LT((Ce.row(k) - lr.C().row(kr)).norm(), 1e-4 * lr.C().row(kr).norm() + 1e-6) << name;
+    EXPECT_LT((le.D().row(k) - lr.D().row(kr)).norm(), 1e-4 * lr.D().norm()) << name;
+  }
 }
 
 // The flap-lag Coriolis coupling of a coned blade (the foreshortening terms of elastic_blade.hpp)

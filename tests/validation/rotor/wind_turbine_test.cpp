@@ -52,12 +52,14 @@ TEST(WindTurbine, ThrustInYawedWindIsTheBladeElementIntegral) {
   RotorParameters p = turbine(3);
   p.yaw = 0.3;
   const double theta = 0.05, e = p.hinge_offset, R = p.radius, Om = p.rotor_speed;
-  const double Va = p.wind_speed * std::cos(p.yaw) * (1.0 - p.axial_induction), Vs = p.wind_speed * std::sin(p.yaw);
+  const double Va = p.wind_speed * std::cos(p.yaw) * (1.0 - p.axial_induction),
+               Vs = p.wind_speed * std::sin(p.yaw);
   const double k = 0.5 * p.air_density * p.chord * p.lift_slope;
   const double ref = p.num_blades * k *
                      (theta * (Om * Om * (R * R * R - e * e * e) / 3.0 + Vs * Vs / 2.0 * (R - e)) -
                       Va * Om * (R * R - e * e) / 2.0);
-  for (double t : {0.0, 0.37, 1.1}) EXPECT_NEAR(thrust_at(p, theta, t), ref, 1e-10 * std::abs(ref)) << "t " << t;
+  for (double t : {0.0, 0.37, 1.1})
+    EXPECT_NEAR(thrust_at(p, theta, t), ref, 1e-10 * std::abs(ref)) << "t " << t;
   EXPECT_LT(ref, 0.0) << "a turbine at small pitch pushes downwind";
 }
 
@@ -73,7 +75,8 @@ TEST(WindTurbine, ShearedWindOnABladePointingUp) {
   double ref = 0.0;
   for (int i = 0; i <= n; ++i) {
     const double r = e + (R - e) * i / n;
-    const double Va = p.wind_speed * std::pow(1.0 + r / H, p.wind_shear) * (1.0 - p.axial_induction);
+    const double Va =
+        p.wind_speed * std::pow(1.0 + r / H, p.wind_shear) * (1.0 - p.axial_induction);
     const double f = k * (theta * Om * Om * r * r - Va * Om * r);
     ref += f * (i == 0 || i == n ? 1.0 : (i % 2 ? 4.0 : 2.0));
   }
@@ -98,8 +101,8 @@ TEST(WindTurbine, MomentumInductionSatisfiesAxialMomentumTheory) {
   double thrust = 0.0;
   Vector y;
   for (size_t k = 0; k < rt.trim.orbit.size(); ++k) {
-    m.evaluate(m.period() * static_cast<double>(k) / static_cast<double>(rt.trim.orbit.size()), rt.trim.orbit[k],
-               rt.trim.u, Vector::Zero(3), nullptr, &y);
+    m.evaluate(m.period() * static_cast<double>(k) / static_cast<double>(rt.trim.orbit.size()),
+               rt.trim.orbit[k], rt.trim.u, Vector::Zero(3), nullptr, &y);
     thrust += y(find_signal(m.outputs(), "thrust")) / static_cast<double>(rt.trim.orbit.size());
   }
   const double R = s.rotor.radius, V = s.rotor.wind_speed, a = rt.rotor.axial_induction;

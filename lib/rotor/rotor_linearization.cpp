@@ -1,0 +1,43 @@
+#include "rotor/rotor_linearization.hpp"
+
+#include <numbers>
+
+#include "core/error.hpp"
+#include "periodic/sampling_check.hpp"
+
+namespace ase {
+
+void sample_trim_at_linearization_azimuths(RotorSpec& spec) {
+  const int n = 2 * spec.azimuths;  // stations and midpoints
+  TrimOptions& o = spec.trim_options;
+  if (o.steps_per_rev % n != 0) o.steps_per_rev = n * ((o.steps_per_rev + n - 1) / n);
+  o.azimuth_stations = n;
+}
+
+PeriodicStateSpace linearize_trimmed_rotor(const RotorSpec& spec, const RotorTrim& rt,
+                                           const LinearizationOptions& options) {
+  const size_t n = static_cast<size_t>(spec.azimuths);
+  if (rt.trim.orbit.size() != 2 * n)
+    throw InputError(spec.source.string() + ": the trim orbit has " +
+                     std::to_string(rt.trim.orbit.size()) + " samples, expected " +
+                     std::to_string(2 * n) +
+                     " (stations and midpoints: sample_trim_at_linearization_azimuths)");
+  const RotorModel model(rt.rotor);
+  const Vector w = Vector::Zero(static_cast<Eigen::Index>(model.disturbances().size()));
+  const double T = model.period(), two_pi = 2.0 * std::numbers::pi;
+  std::vector<StateSpace> at_stations, at_midpoints;
+  std::vector<double> psi_stations, psi_midpoints;
+  for (size_t k = 0; k < 2 * n; ++k) {
+    const double psi = two_pi * static_cast<double>(k) / static_cast<double>(2 * n);
+    StateSpace s = linearize(model, psi / two_pi * T, rt.trim.orbit[k], rt.trim.u, w, options);
+    (k % 2 == 0 ? at_stations : at_midpoints).push_back(std::move(s));
+    (k % 2 == 0 ? psi_stations : psi_midpoints).push_back(psi);
+  }
+  const double omega = two_pi / T;
+  PeriodicStateSpace stations(std::move(at_stations), std::move(psi_stations), omega);
+  const PeriodicStateSpace midpoints(std::move(at_midpoints), std::move(psi_midpoints), omega);
+  require_resolved_harmonics(stations, midpoints, spec.aliasing_tolerance, spec.source.string());
+  return stations;
+}
+
+}  // namespace ase
