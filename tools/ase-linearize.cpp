@@ -22,7 +22,8 @@ int main(int argc, char** argv) {
   app.name("ase-linearize");
   tool::setup_app(
       app, "ase-linearize models/rotor_forward_flight/rotor.yaml --azimuths 36 -o periodic.mat");
-  std::string model_path, at, output;
+  std::string model_path, at, output, fd_steps;
+  double fd_step = 0.0;
   int azimuths = 0;
   bool fd = false, direct = false, open_loop = false;
   app.add_option("MODEL", model_path, "model file")->required();
@@ -31,6 +32,14 @@ int main(int argc, char** argv) {
                  "linearized at the midpoints too, and too few stations for the harmonics of "
                  "the coefficients are an error (linearize.aliasing_tolerance, docs/rotor.md)")
       ->check(CLI::Range(2, 100000));
+  app.add_option("--fd-step", fd_step,
+                 "relative central-difference step for every variable (default 6e-6: h = step "
+                 "max(1, |value|)); implies --finite-differences")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--fd-steps", fd_steps,
+                 "absolute steps of named states, inputs or disturbances, e.g. "
+                 "beta_1=1e-5,theta0=1e-6 (the others keep the relative step); implies "
+                 "--finite-differences");
   app.add_option("--at", at,
                  "operating point: V=137,rho=1.225 (aeroelastic) or "
                  "rotor_speed=30,advance_ratio=0.3,theta0=0.1 (rotor)");
@@ -47,6 +56,10 @@ int main(int argc, char** argv) {
     if (is_aeroelastic_file(model_path)) {
       // Aeroelastic plant (docs/aeroelastic.md): --at V=...,rho=... [,mach=...] or
       // mach=...,altitude=...
+      if (fd || fd_step > 0.0 || !fd_steps.empty())
+        throw InputError(model_path +
+                         ": --finite-differences, --fd-step and --fd-steps apply to rotor models; "
+                         "an aeroelastic plant is assembled linear (docs/aeroelastic.md)");
       const AeroelasticSetup s = read_aeroelastic_file(model_path);
       double V = -1, rho = s.density, mach = 0, altitude = -1e9;
       for (const auto& [k, v] : tool::parse_overrides(at)) {
@@ -95,7 +108,23 @@ int main(int argc, char** argv) {
       std::cerr << "ase-linearize: warning: " << w << "\n";
     if (!rt.trim.converged) throw NumericalError(model_path + ": " + rt.trim.message);
     LinearizationOptions lo;
-    lo.finite_differences = fd;
+    lo.finite_differences = fd || fd_step > 0.0 || !fd_steps.empty();
+    if (fd_step > 0.0) lo.relative_step = fd_step;
+    if (!fd_steps.empty()) {
+      // One list of [x; u; w] names, the order of the steps vector.
+      const RotorModel probe(rt.rotor);
+      SignalList variables = probe.states();
+      for (const SignalList* l : {&probe.inputs(), &probe.disturbances()})
+        variables.insert(variables.end(), l->begin(), l->end());
+      lo.steps.assign(variables.size(), 0.0);
+      for (const auto& [name, h] : tool::parse_overrides(fd_steps)) {
+        if (!(h > 0.0))
+          throw InputError("--fd-steps: " + name + " = " + std::to_string(h) +
+                           ", expected a positive step");
+        lo.steps[static_cast<size_t>(require_signal(
+            variables, name, "--fd-steps variable (state, input or disturbance)"))] = h;
+      }
+    }
     const PeriodicStateSpace lin = linearize_trimmed_rotor(spec, rt, lo);
     write_model(lin, output);
     std::cout << "ase-linearize: " << spec.name << " trimmed and linearized at " << spec.azimuths

@@ -12,8 +12,8 @@ namespace {
 void check_sizes(const NonlinearModel& m, const Vector& x, const Vector& u, const Vector& w) {
   auto check = [](Eigen::Index got, int want, const char* what) {
     if (got != want)
-      throw DimensionError(std::string("linearize: ") + what + " vector has " + std::to_string(got) +
-                           " entries, the model has " + std::to_string(want));
+      throw DimensionError(std::string("linearize: ") + what + " vector has " +
+                           std::to_string(got) + " entries, the model has " + std::to_string(want));
   };
   check(x.size(), m.num_states(), "state");
   check(u.size(), m.num_inputs(), "input");
@@ -36,9 +36,8 @@ Jacobians finite_difference_jacobians(const NonlinearModel& model, double t, con
   Matrix Jf(nx, n), Jh(ny, n);
   Vector fp, fm, hp, hm;
   for (Eigen::Index i = 0; i < n; ++i) {
-    const double h = options.steps.empty()
-                         ? options.relative_step * std::max(1.0, std::abs(z(i)))
-                         : options.steps[static_cast<size_t>(i)];
+    const double given = options.steps.empty() ? 0.0 : options.steps[static_cast<size_t>(i)];
+    const double h = given == 0.0 ? options.relative_step * std::max(1.0, std::abs(z(i))) : given;
     if (!(h > 0.0))
       throw InputError("linearize: finite-difference step " + std::to_string(i + 1) + " is " +
                        std::to_string(h) + ", expected a positive number");
@@ -71,10 +70,12 @@ StateSpace linearize(const NonlinearModel& model, double t, const Vector& x, con
   OperatingPoint op = model.operating_point();
   op.set("time", t, "s");
   if (model.period() > 0.0) {
-    const double psi = std::fmod(2.0 * std::numbers::pi * t / model.period(), 2.0 * std::numbers::pi);
+    const double psi =
+        std::fmod(2.0 * std::numbers::pi * t / model.period(), 2.0 * std::numbers::pi);
     op.set(op::azimuth, psi, "rad");
   }
-  op.set_info("linearization", exact ? "automatic differentiation (exact)" : "central finite differences");
+  op.set_info("linearization",
+              exact ? "automatic differentiation (exact)" : "central finite differences");
   return StateSpace(J.A, J.B, J.G, J.C, J.D, J.H, model.states(), model.inputs(),
                     model.disturbances(), model.outputs(), op);
 }
@@ -92,7 +93,8 @@ PeriodicStateSpace linearize_periodic(const NonlinearModel& model, const std::ve
   std::vector<double> azimuths;
   for (size_t k = 0; k < N; ++k) {
     const double psi = 2.0 * std::numbers::pi * static_cast<double>(k) / static_cast<double>(N);
-    samples.push_back(linearize(model, psi / (2.0 * std::numbers::pi) * T, orbit[k], u, w, options));
+    samples.push_back(
+        linearize(model, psi / (2.0 * std::numbers::pi) * T, orbit[k], u, w, options));
     azimuths.push_back(psi);
   }
   return PeriodicStateSpace(std::move(samples), std::move(azimuths), 2.0 * std::numbers::pi / T);

@@ -13,7 +13,8 @@ namespace ase {
 struct LinearizationOptions {
   /// Use central finite differences even when the model has exact Jacobians.
   bool finite_differences = false;
-  /// Step per variable of [x; u; w] (absolute). Empty: relative_step * max(1, |value|).
+  /// Step per variable of [x; u; w] (absolute). Empty, or an entry of 0: relative_step *
+  /// max(1, |value|) for that variable.
   std::vector<double> steps;
   /// Default relative step of central differences: about the cube root of machine epsilon,
   /// which balances truncation (h^2) and round-off (eps/h) errors.

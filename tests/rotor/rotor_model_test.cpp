@@ -102,6 +102,39 @@ TEST(RotorModel, LoadOutputsAreConsistent) {
   EXPECT_EQ(out("inflow_ratio"), p.inflow_ratio);
 }
 
+// Finite-difference steps per variable (the issue's "a step per variable, user-set, with a
+// sensible default"): an entry of 0 takes the relative default, a given step changes only its
+// own column, and a negative step is an error.
+TEST(RotorModel, FiniteDifferenceStepsPerVariable) {
+  RotorModel m(coupled_rotor());
+  Vector x(20);
+  for (int i = 0; i < 20; ++i) x(i) = 0.02 * std::sin(1.3 * i + 0.4);
+  Vector u(3);
+  u << 0.12, 0.02, -0.03;
+  const Vector w = Vector::Zero(3);
+  LinearizationOptions o;
+  const Jacobians base = finite_difference_jacobians(m, 0.01, x, u, w, o);
+  o.steps.assign(26, 0.0);
+  const Jacobians zeros = finite_difference_jacobians(m, 0.01, x, u, w, o);
+  EXPECT_EQ(zeros.A, base.A);
+  EXPECT_EQ(zeros.D, base.D);
+  o.steps[20] = 0.05;  // theta0: a coarse step
+  const Jacobians coarse = finite_difference_jacobians(m, 0.01, x, u, w, o);
+  EXPECT_EQ(coarse.A, base.A);  // the state columns are untouched
+  EXPECT_EQ(coarse.B.rightCols(2), base.B.rightCols(2));
+  // The theta0 column is the central difference with exactly that step.
+  Vector up = u, um = u, fp, fm;
+  up(0) += 0.05;
+  um(0) -= 0.05;
+  m.evaluate(0.01, x, up, w, &fp, nullptr);
+  m.evaluate(0.01, x, um, w, &fm, nullptr);
+  const Vector expected = (fp - fm) / (up(0) - um(0));
+  EXPECT_LT((coarse.B.col(0) - expected).norm(), 1e-12 * expected.norm());
+  EXPECT_GT((coarse.B.col(0) - base.B.col(0)).norm(), 0.0);
+  o.steps[20] = -1e-6;
+  EXPECT_THROW(finite_difference_jacobians(m, 0.01, x, u, w, o), InputError);
+}
+
 // CAMRAD's second-order matrices (A2, A1, A0) give the same first-order model as the direct
 // linearization when the point has zero acceleration terms consistent with the residual.
 TEST(RotorModel, SecondOrderLinearizationMatchesFirstOrder) {
