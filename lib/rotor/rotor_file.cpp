@@ -244,6 +244,7 @@ RotorSpec read_rotor_spec(const fs::path& path) {
               "profile_drag",
               "twist",
               "tip_loss",
+              "individual_pitch",
               "aero",
               "quadrature_points",
               "hub",
@@ -264,7 +265,12 @@ RotorSpec read_rotor_spec(const fs::path& path) {
   check_keys(r, "/operating_point",
              {"rotor_speed", "advance_ratio", "inflow_ratio", "inflow", "shaft_angle",
               "air_density", "wind_speed", "wind_shear", "hub_height", "yaw", "axial_induction"});
-  check_keys(r, "/controls", {"theta0", "theta1c", "theta1s", "engine_torque", "generator_torque"});
+  std::vector<std::string> control_keys = {"theta0", "theta1c", "theta1s", "engine_torque",
+                                           "generator_torque"};
+  const int blades = r.integer("/rotor/num_blades", RotorParameters().num_blades);
+  if (r.boolean("/rotor/individual_pitch", false))
+    for (int b = 1; b <= blades; ++b) control_keys.push_back("pitch_" + std::to_string(b));
+  check_keys(r, "/controls", control_keys);
   check_keys(r, "/trim", {"variables", "targets", "steps_per_rev", "max_iterations", "tolerance"});
   check_keys(r, "/linearize", {"azimuths", "aliasing_tolerance"});
   RotorSpec s;
@@ -285,6 +291,7 @@ RotorSpec read_rotor_spec(const fs::path& path) {
   p.profile_drag = r.number("/rotor/profile_drag", p.profile_drag);
   p.twist = r.number("/rotor/twist", p.twist);
   p.tip_loss = r.number("/rotor/tip_loss", p.tip_loss);
+  p.individual_pitch = r.boolean("/rotor/individual_pitch", p.individual_pitch);
   p.quadrature_points = r.integer("/rotor/quadrature_points", p.quadrature_points);
   const std::string aero = r.text("/rotor/aero", "linear");
   if (aero == "linear")
@@ -375,7 +382,8 @@ RotorSpec read_rotor_spec(const fs::path& path) {
       r.fail(ptr, std::string(p.wind_turbine ? "a wind turbine" : "a helicopter rotor") +
                       " takes " + torque_input);
   }
-  s.controls = Vector::Zero(p.rotor_speed_dof ? 4 : 3);
+  const int first_pitch = p.rotor_speed_dof ? 4 : 3;
+  s.controls = Vector::Zero(first_pitch + (p.individual_pitch ? p.num_blades : 0));
   s.controls(0) = r.number("/controls/theta0", 0.0);
   s.controls(1) = r.number("/controls/theta1c", 0.0);
   s.controls(2) = r.number("/controls/theta1s", 0.0);
@@ -383,6 +391,9 @@ RotorSpec read_rotor_spec(const fs::path& path) {
     s.controls(3) = r.number("/controls/" + torque_input, 0.0);
     s.trim_options.held_states = {{"rotor_azimuth", torque_input}};
   }
+  if (p.individual_pitch)
+    for (int b = 1; b <= p.num_blades; ++b)
+      s.controls(first_pitch + b - 1) = r.number("/controls/pitch_" + std::to_string(b), 0.0);
   if (const json* v = r.find("/trim/variables")) {
     if (!v->is_array()) r.fail("/trim/variables", "expected a list of input names");
     for (size_t i = 0; i < v->size(); ++i)
@@ -469,8 +480,7 @@ void apply_override(RotorSpec& s, const std::string& name, double v) {
     if (!(v >= 2) || v != std::floor(v))
       throw InputError("--at: azimuths = " + format_double(v) + ", expected a whole number >= 2");
     s.azimuths = static_cast<int>(v);
-  }
-  else if (p.rotor_speed_dof && name == p.torque_input_name())
+  } else if (p.rotor_speed_dof && name == p.torque_input_name())
     s.controls(3) = v;
   else if (p.wind_turbine && name == "wind_speed")
     p.wind_speed = v;

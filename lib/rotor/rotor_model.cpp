@@ -158,6 +158,12 @@ RotorModel::RotorModel(RotorParameters p) : p_(std::move(p)) {
     inputs_.push_back(make_signal(p_.torque_input_name(), "N*m",
                                   p_.wind_turbine ? "generator torque, braking the rotor"
                                                   : "engine torque, driving the rotor"));
+  if (p_.individual_pitch)
+    for (int b = 1; b <= N; ++b)
+      inputs_.push_back(make_signal(
+          "pitch_" + std::to_string(b), "rad",
+          "blade " + std::to_string(b) + " individual pitch, added to the swashplate pitch",
+          Frame::rotating, b));
   disturbances_ = {make_signal("u_gust", "m/s", "gust along hub x (aft)"),
                    make_signal("v_gust", "m/s", "gust along hub y"),
                    make_signal("w_gust", "m/s", "vertical gust, up")};
@@ -281,6 +287,7 @@ void RotorModel::evaluate_all(double t, const VectorT<T>& q, const VectorT<T>& q
 
   const T xh_dd = p_.hub ? qdd(ih) : zero, yh_dd = p_.hub ? qdd(ih + 1) : zero;
   const T xh_d = p_.hub ? qd(ih) : zero, yh_d = p_.hub ? qd(ih + 1) : zero;
+  const int individual_pitch_input = 3 + (p_.rotor_speed_dof ? 1 : 0);  // pitch_1's index in u
   if (u.size() != static_cast<Eigen::Index>(inputs_.size()))
     throw DimensionError("rotor: " + std::to_string(u.size()) + " inputs given, the model has " +
                          std::to_string(inputs_.size()));
@@ -333,7 +340,8 @@ void RotorModel::evaluate_all(double t, const VectorT<T>& q, const VectorT<T>& q
     const auto frame = rotor_detail::blade_frame<T>(body, phi + psi, phi_d + Om, phi_dd);
     const T cp = frame.cp, sp = frame.sp;
     const Vec3<T> air = frame.to_rotating(Vec3<T>(Vx, Vy, Vz));
-    const T theta_b = u(0) + u(1) * cp + u(2) * sp;
+    const T theta_b = u(0) + u(1) * cp + u(2) * sp +
+                      (p_.individual_pitch ? T(u(individual_pitch_input + b)) : zero);
     // Aerodynamic force per length (rotating frame) at Gauss station k, position pos, velocity
     // vel, chord direction t_sec (toward the leading edge) and normal n_sec, with the pitch
     // theta_extra added to the blade's (elastic twist); accumulates the Pitt-Peters forcing.

@@ -22,10 +22,10 @@
 /// shaft_roll, shaft_pitch (if shaft_tilt), rotor_azimuth (if rotor_speed_dof), drive_azimuth
 /// (if drivetrain)], states x = [q; q'] (then lambda_0, lambda_1c, lambda_1s with dynamic
 /// inflow), inputs u = [theta0, theta1c, theta1s (, engine_torque or generator_torque with the
-/// speed DOF)], disturbances w = [u_gust, v_gust, w_gust]. The equations are written once as the
-/// inverse-dynamics residual R(t, q, q', q'', u, w) = M(q) q'' - F(t, q, q', u, w), on any scalar
-/// type, so AutoDiff gives exact first-order Jacobians and CAMRAD's second-order matrices A2 =
-/// dR/dq'', A1 = dR/dq', A0 = dR/dq.
+/// speed DOF) (, pitch_1..pitch_N with individual pitch)], disturbances w = [u_gust, v_gust,
+/// w_gust]. The equations are written once as the inverse-dynamics residual R(t, q, q', q'', u, w)
+/// = M(q) q'' - F(t, q, q', u, w), on any scalar type, so AutoDiff gives exact first-order
+/// Jacobians and CAMRAD's second-order matrices A2 = dR/dq'', A1 = dR/dq', A0 = dR/dq.
 
 #include <memory>
 #include <string>
@@ -68,6 +68,10 @@ struct RotorParameters {
   double profile_drag = 0.0;   ///< cd0
   double twist = 0.0;          ///< theta_tw, rad (pitch at the tip minus at the shaft)
   double tip_loss = 1.0;       ///< B: lift acts from the hinge to B R
+  /// Individual blade pitch: inputs pitch_1..pitch_N (rad, rotating frame, after the swashplate
+  /// inputs and the torque) added to each blade's swashplate pitch, for individual blade control
+  /// and wind-turbine individual pitch control (MBC turns them into collective and cyclic).
+  bool individual_pitch = false;
   BladeAero aero = BladeAero::linear;
   /// Tabulated cl, cd, cm (alpha, Mach) in place of cl = a alpha, cd = cd0 (needs aero:
   /// nonlinear); Mach = U / speed_of_sound.

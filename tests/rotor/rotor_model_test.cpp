@@ -8,6 +8,7 @@
 
 #include "core/error.hpp"
 #include "core/linearize.hpp"
+#include "periodic/mbc.hpp"
 #include "rotor_fixtures.hpp"
 
 namespace ase {
@@ -133,6 +134,61 @@ TEST(RotorModel, FiniteDifferenceStepsPerVariable) {
   EXPECT_GT((coarse.B.col(0) - base.B.col(0)).norm(), 0.0);
   o.steps[20] = -1e-6;
   EXPECT_THROW(finite_difference_jacobians(m, 0.01, x, u, w, o), InputError);
+}
+
+// Individual blade pitch: blade pitches pitch_b = theta0 + theta1c cos psi_b + theta1s sin psi_b
+// give the swashplate's motion and loads exactly; the linearization's pitch_b columns combine
+// into the swashplate columns; and after MBC the collective and cyclic individual-pitch inputs
+// are the swashplate inputs (same columns of B).
+TEST(RotorModel, IndividualPitchIsTheSwashplateBladeByBlade) {
+  RotorParameters p = coupled_rotor();
+  p.individual_pitch = true;
+  RotorModel m(p);
+  const int N = p.num_blades;
+  ASSERT_EQ(m.num_inputs(), 3 + N);
+  EXPECT_EQ(m.inputs()[3].name, "pitch_1");
+  EXPECT_EQ(m.inputs()[3].frame, Frame::rotating);
+  EXPECT_EQ(m.inputs()[3 + N - 1].blade, N);
+  Vector x(20);
+  for (int i = 0; i < 20; ++i) x(i) = 0.02 * std::sin(1.3 * i + 0.4);
+  const double t = 0.037, th0 = 0.12, th1c = 0.02, th1s = -0.03;
+  Vector swash = Vector::Zero(3 + N), blade = Vector::Zero(3 + N);
+  swash << th0, th1c, th1s, Vector::Zero(N);
+  for (int b = 0; b < N; ++b) {
+    const double psi = p.rotor_speed * t + 2 * std::numbers::pi * b / N;
+    blade(3 + b) = th0 + th1c * std::cos(psi) + th1s * std::sin(psi);
+  }
+  Vector f1, y1, f2, y2;
+  m.evaluate(t, x, swash, Vector::Zero(3), &f1, &y1);
+  m.evaluate(t, x, blade, Vector::Zero(3), &f2, &y2);
+  EXPECT_LT((f1 - f2).norm(), 1e-12 * f1.norm());
+  EXPECT_LT((y1 - y2).norm(), 1e-12 * y1.norm());
+
+  Jacobians ad;
+  ASSERT_TRUE(m.exact_jacobians(t, x, swash, Vector::Zero(3), &ad));
+  test::expect_jacobians_agree(ad, finite_difference_jacobians(m, t, x, swash, Vector::Zero(3)),
+                               1e-6);
+  Vector sum = Vector::Zero(20), cos_sum = Vector::Zero(20);
+  for (int b = 0; b < N; ++b) {
+    const double psi = p.rotor_speed * t + 2 * std::numbers::pi * b / N;
+    sum += ad.B.col(3 + b);
+    cos_sum += std::cos(psi) * ad.B.col(3 + b);
+  }
+  EXPECT_LT((sum - ad.B.col(0)).norm(), 1e-12 * ad.B.col(0).norm());
+  EXPECT_LT((cos_sum - ad.B.col(1)).norm(), 1e-12 * ad.B.col(1).norm());
+
+  // After MBC at 8 azimuths (states on the orbit-free point x, enough for the identity).
+  std::vector<Vector> orbit(8, x);
+  const PeriodicStateSpace rotating = linearize_periodic(m, orbit, swash, Vector::Zero(3));
+  const PeriodicStateSpace fixed = mbc(rotating);
+  const SignalList& in = fixed.reference().inputs();
+  const int collective = require_signal(in, "pitch_*, collective", "input");
+  const int cyclic_cos = require_signal(in, "pitch_*, cyclic cos", "input");
+  for (int k = 0; k < fixed.num_samples(); ++k) {
+    const Matrix& B = fixed.sample(k).B();
+    EXPECT_LT((B.col(collective) - B.col(0)).norm(), 1e-10 * B.col(0).norm()) << k;
+    EXPECT_LT((B.col(cyclic_cos) - B.col(1)).norm(), 1e-10 * B.col(1).norm()) << k;
+  }
 }
 
 // CAMRAD's second-order matrices (A2, A1, A0) give the same first-order model as the direct
