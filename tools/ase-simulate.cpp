@@ -55,7 +55,7 @@ int main(int argc, char** argv) {
       u = rt.trim.u;
     }
     const RotorModel model(params);
-    Vector w = Vector::Zero(3);
+    Vector w = Vector::Zero(model.num_disturbances());
     for (const auto& [k, v] : tool::parse_overrides(input)) {
       if (int i = find_signal(model.inputs(), k); i >= 0)
         u(i) += v;

@@ -198,7 +198,8 @@ std::vector<std::string> airfoil_coverage_warnings(const RotorTrim& rt, int max_
   std::vector<std::string> out;
   if (!rt.rotor.airfoil || rt.trim.orbit.empty()) return out;
   const RotorModel model(rt.rotor);
-  const auto issues = model.airfoil_coverage(rt.trim.orbit, rt.trim.u, Vector::Zero(3));
+  const auto issues =
+      model.airfoil_coverage(rt.trim.orbit, rt.trim.u, Vector::Zero(model.num_disturbances()));
   const double deg = 180.0 / std::numbers::pi;
   for (size_t i = 0; i < issues.size() && static_cast<int>(i) < max_lines; ++i) {
     const auto& c = issues[i];
@@ -521,8 +522,9 @@ RotorTrim trim_rotor(const RotorSpec& spec) {
     RotorModel model(out.rotor);
     // Trimmed parameters (the shaft angle): the model is rebuilt from a copy of these settings.
     const TrimParameters params = rotor_trim_parameters(out.rotor);
-    out.trim = trim_periodic(model, u, Vector::Zero(3), spec.trim_variables, spec.trim_targets,
-                             spec.trim_options, x_guess, &params);
+    const Vector w = Vector::Zero(model.num_disturbances());
+    out.trim = trim_periodic(model, u, w, spec.trim_variables, spec.trim_targets, spec.trim_options,
+                             x_guess, &params);
     for (size_t i = 0; i < params.names.size(); ++i)
       out.rotor.*rotor_trim_parameter_fields()[i].field =
           out.trim.parameters(static_cast<Eigen::Index>(i));
@@ -538,7 +540,7 @@ RotorTrim trim_rotor(const RotorSpec& spec) {
     for (size_t k = 0; k < out.trim.orbit.size(); ++k) {
       model.evaluate(
           model.period() * static_cast<double>(k) / static_cast<double>(out.trim.orbit.size()),
-          out.trim.orbit[k], out.trim.u, Vector::Zero(3), nullptr, &y);
+          out.trim.orbit[k], out.trim.u, w, nullptr, &y);
       CT += y(ct) / static_cast<double>(out.trim.orbit.size());
       thrust += y(th) / static_cast<double>(out.trim.orbit.size());
     }

@@ -167,6 +167,11 @@ RotorModel::RotorModel(RotorParameters p) : p_(std::move(p)) {
   disturbances_ = {make_signal("u_gust", "m/s", "gust along hub x (aft)"),
                    make_signal("v_gust", "m/s", "gust along hub y"),
                    make_signal("w_gust", "m/s", "vertical gust, up")};
+  if (p_.wind_turbine)
+    disturbances_.push_back(make_signal(
+        "wind_speed", "m/s",
+        "hub-height wind speed perturbation: scales the sheared profile, induction held (frozen "
+        "wake)"));
   outputs_ = {make_signal("thrust", "N", "rotor thrust along the shaft (aerodynamic)"),
               make_signal("CT", "", "thrust coefficient T / (rho pi R^2 (Omega R)^2)"),
               make_signal("torque", "N*m", "aerodynamic torque required"),
@@ -288,6 +293,10 @@ void RotorModel::evaluate_all(double t, const VectorT<T>& q, const VectorT<T>& q
   const T xh_dd = p_.hub ? qdd(ih) : zero, yh_dd = p_.hub ? qdd(ih + 1) : zero;
   const T xh_d = p_.hub ? qd(ih) : zero, yh_d = p_.hub ? qd(ih + 1) : zero;
   const int individual_pitch_input = 3 + (p_.rotor_speed_dof ? 1 : 0);  // pitch_1's index in u
+  if (w.size() != static_cast<Eigen::Index>(disturbances_.size()))
+    throw DimensionError("rotor: " + std::to_string(w.size()) +
+                         " disturbances given, the model has " +
+                         std::to_string(disturbances_.size()));
   if (u.size() != static_cast<Eigen::Index>(inputs_.size()))
     throw DimensionError("rotor: " + std::to_string(u.size()) + " inputs given, the model has " +
                          std::to_string(inputs_.size()));
@@ -314,11 +323,12 @@ void RotorModel::evaluate_all(double t, const VectorT<T>& q, const VectorT<T>& q
   const double chi = p_.yaw, V = p_.wind_speed, a_ind = p_.axial_induction;
   auto turbine_air = [&](const Vec3<T>& pos, const rotor_detail::BladeFrame<T>& f,
                          const VectorT<T>& wv, const T& z0) {
-    T Vh = z0 + V;
+    const T V_hub = z0 + V + wv(3);  // the wind_speed disturbance perturbs the hub-height speed
+    T Vh = V_hub;
     if (p_.wind_shear != 0.0) {
       using std::exp, std::log;
       const T height = f.to_nominal(pos)(0) + body.p_hub(0);  // hub x (up) of the section
-      Vh = V * exp(p_.wind_shear * log((height + p_.hub_height) / p_.hub_height));
+      Vh = V_hub * exp(p_.wind_shear * log((height + p_.hub_height) / p_.hub_height));
     }
     const T ax = wv(0), ay = wv(1) + Vh * std::sin(chi),
             az = wv(2) - Vh * (std::cos(chi) * (1.0 - a_ind));

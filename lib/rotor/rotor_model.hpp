@@ -23,9 +23,10 @@
 /// (if drivetrain)], states x = [q; q'] (then lambda_0, lambda_1c, lambda_1s with dynamic
 /// inflow), inputs u = [theta0, theta1c, theta1s (, engine_torque or generator_torque with the
 /// speed DOF) (, pitch_1..pitch_N with individual pitch)], disturbances w = [u_gust, v_gust,
-/// w_gust]. The equations are written once as the inverse-dynamics residual R(t, q, q', q'', u, w)
-/// = M(q) q'' - F(t, q, q', u, w), on any scalar type, so AutoDiff gives exact first-order
-/// Jacobians and CAMRAD's second-order matrices A2 = dR/dq'', A1 = dR/dq', A0 = dR/dq.
+/// w_gust (, wind_speed for a wind turbine)]. The equations are written once as the
+/// inverse-dynamics residual R(t, q, q', q'', u, w) = M(q) q'' - F(t, q, q', u, w), on any scalar
+/// type, so AutoDiff gives exact first-order Jacobians and CAMRAD's second-order matrices A2 =
+/// dR/dq'', A1 = dR/dq', A0 = dR/dq.
 
 #include <memory>
 #include <string>

@@ -127,9 +127,9 @@ TEST(HubDofs, SignalsOfTheNewDofsAndInputs) {
   EXPECT_EQ(m.inputs()[3].name, "engine_torque");
   EXPECT_GE(find_signal(m.outputs(), "rotor_speed"), 0);
   EXPECT_GE(find_signal(m.outputs(), "shaft_torque"), 0);
-  EXPECT_THROW(
-      m.evaluate(0.0, Vector::Zero(24), Vector::Zero(3), Vector::Zero(3), nullptr, nullptr),
-      DimensionError);
+  EXPECT_THROW(m.evaluate(0.0, Vector::Zero(24), Vector::Zero(3),
+                          Vector::Zero(m.num_disturbances()), nullptr, nullptr),
+               DimensionError);
 }
 
 TEST(HubDofs, TotalEnergyIsConservedWithTheRotorSpeedFree) {
@@ -144,7 +144,7 @@ TEST(HubDofs, TotalEnergyIsConservedWithTheRotorSpeedFree) {
   }
   x(6) = 0.01, x(7) = -0.008, x(8) = 0.03, x(9) = -0.02;
   x(n + 6) = 0.1, x(n + 8) = -0.5, x(n + 9) = 0.7, x(n + 10) = 1.5, x(n + 11) = -1.0;
-  const Vector u = Vector::Zero(4), w = Vector::Zero(3);
+  const Vector u = Vector::Zero(4), w = Vector::Zero(m.num_disturbances());
   const OdeRhs f = [&](double t, const Vector& xx) {
     Vector xd;
     m.evaluate(t, xx, u, w, &xd, nullptr);
@@ -175,8 +175,9 @@ void expect_ad_equals_fd(const RotorParameters& p, double t) {
   for (int i = 0; i < nx; ++i) x(i) = 0.02 * std::sin(1.3 * i + 0.4);
   Vector u(4);
   u << 0.12, 0.02, -0.03, 1.0e3;
-  Vector w(3);
-  w << 1.0, -0.5, 2.0;
+  Vector w = Vector::Zero(m.num_disturbances());  // a wind turbine has wind_speed as well
+  w.head(3) << 1.0, -0.5, 2.0;
+  if (w.size() > 3) w(3) = 0.7;
   Jacobians ad;
   ASSERT_TRUE(m.exact_jacobians(t, x, u, w, &ad));
   const Jacobians fd = finite_difference_jacobians(m, t, x, u, w);

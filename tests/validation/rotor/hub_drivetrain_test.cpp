@@ -63,8 +63,8 @@ TEST(Drivetrain, CollectiveLagOnAFreeRotorIsTheTwoDofClosedForm) {
   const double Jtot = p.hub_inertia + N * (I + 2 * e * S + Mb * e * e);
   const double w_c = std::sqrt(e * S * Om * Om / (I - N * (I + e * S) * (I + e * S) / Jtot));
   const double w_cyclic = std::sqrt(e * S / I) * Om;
-  const StateSpace lin =
-      linearize(m, 0.0, Vector::Zero(m.num_states()), Vector::Zero(4), Vector::Zero(3));
+  const StateSpace lin = linearize(m, 0.0, Vector::Zero(m.num_states()), Vector::Zero(4),
+                                   Vector::Zero(m.num_disturbances()));
   const Eigen::VectorXcd ev = Eigen::EigenSolver<Matrix>(lin.A()).eigenvalues();
   EXPECT_LT(nearest(ev, {0.0, w_c}), 1e-8 * w_c) << "collective lag " << w_c;
   EXPECT_LT(nearest(ev, {0.0, w_cyclic}), 1e-8 * w_cyclic) << "cyclic lag " << w_cyclic;
@@ -82,8 +82,8 @@ TEST(Drivetrain, CollectiveLagOnAFreeRotorIsTheTwoDofClosedForm) {
   K << N * e * S * Om * Om, 0, 0, 0, d.shaft_stiffness, -d.shaft_stiffness, 0, -d.shaft_stiffness,
       d.shaft_stiffness;
   const Eigen::GeneralizedSelfAdjointEigenSolver<Matrix> ges(K, M);
-  const StateSpace lind =
-      linearize(md, 0.0, Vector::Zero(md.num_states()), Vector::Zero(4), Vector::Zero(3));
+  const StateSpace lind = linearize(md, 0.0, Vector::Zero(md.num_states()), Vector::Zero(4),
+                                    Vector::Zero(md.num_disturbances()));
   const Eigen::VectorXcd evd = Eigen::EigenSolver<Matrix>(lind.A()).eigenvalues();
   for (Eigen::Index i = 1; i < 3; ++i) {  // eigenvalue 0 is the free rotation
     const double w = std::sqrt(ges.eigenvalues()(i));
@@ -114,8 +114,8 @@ double gyroscope_error(double nu_beta) {
                k = p.shaft_spring_roll;
   const double root = std::sqrt(H * H + 4 * It * k);
   const double nutation = (root + H) / (2 * It), precession = (root - H) / (2 * It);
-  const StateSpace lin =
-      linearize(m, 0.0, Vector::Zero(m.num_states()), Vector::Zero(3), Vector::Zero(3));
+  const StateSpace lin = linearize(m, 0.0, Vector::Zero(m.num_states()), Vector::Zero(3),
+                                   Vector::Zero(m.num_disturbances()));
   const Eigen::VectorXcd ev = Eigen::EigenSolver<Matrix>(mbc(lin, 0.0, Om).A()).eigenvalues();
   return std::max(nearest(ev, {0.0, nutation}) / nutation,
                   nearest(ev, {0.0, precession}) / precession);
@@ -156,10 +156,11 @@ TrimResult steady_trim(const RotorParameters& p, const Vector& u,
                        const std::vector<TrimTarget>& targets, const TrimOptions& o,
                        const Vector& x_guess) {
   const RotorModel m(p);
-  const TrimResult r = trim_equilibrium(m, u, Vector::Zero(3), variables, targets, o, x_guess);
+  const TrimResult r =
+      trim_equilibrium(m, u, Vector::Zero(m.num_disturbances()), variables, targets, o, x_guess);
   EXPECT_TRUE(r.converged) << r.message;
   Vector xd;  // steady at any azimuth
-  m.evaluate(0.7 * m.period(), r.x0, r.u, Vector::Zero(3), &xd, nullptr);
+  m.evaluate(0.7 * m.period(), r.x0, r.u, Vector::Zero(m.num_disturbances()), &xd, nullptr);
   EXPECT_LT(xd.norm(), 1e-6);
   return r;
 }
@@ -167,7 +168,7 @@ TrimResult steady_trim(const RotorParameters& p, const Vector& u,
 double torque_at(const RotorParameters& p, const TrimResult& r) {
   const RotorModel m(p);
   Vector y;
-  m.evaluate(0.0, r.x0, r.u, Vector::Zero(3), nullptr, &y);
+  m.evaluate(0.0, r.x0, r.u, Vector::Zero(m.num_disturbances()), nullptr, &y);
   return y(find_signal(m.outputs(), "torque"));
 }
 
@@ -194,9 +195,9 @@ TEST(Drivetrain, WindTurbineGeneratorTorqueBalancesAndDqDomegaIsTheTrimmedDeriva
   // rotor held at the speed Omega + dOmega (phi' = dOmega, phi'' = 0), the blades at their new
   // steady deflection from the blade rows of CAMRAD's A0 x = -A1 phi' (second-order form), the
   // torque from the output row C of the first-order linearization.
-  const Jacobians J = jacobians(m, 0.0, rt.x0, rt.u, Vector::Zero(3));
-  const SecondOrderModel so = m.second_order_linearization(0.0, rt.x0.head(n), rt.x0.tail(n),
-                                                           Vector::Zero(n), rt.u, Vector::Zero(3));
+  const Jacobians J = jacobians(m, 0.0, rt.x0, rt.u, Vector::Zero(m.num_disturbances()));
+  const SecondOrderModel so = m.second_order_linearization(
+      0.0, rt.x0.head(n), rt.x0.tail(n), Vector::Zero(n), rt.u, Vector::Zero(m.num_disturbances()));
   const int iq = find_signal(m.outputs(), "torque"), nb = 2 * p.num_blades;  // flap and lag DOFs
   EXPECT_LT(so.K.block(0, iphi, nb, 2).norm(),
             1e-9 * so.K.norm());  // axisymmetric: the azimuths drop out
@@ -253,7 +254,7 @@ TEST(Drivetrain, PeriodicTrimInForwardFlightBalancesEngineAndAerodynamicTorque) 
   for (size_t k = 0; k < rt.trim.orbit.size(); ++k) {
     Vector y;
     m.evaluate(m.period() * static_cast<double>(k) / K, rt.trim.orbit[k], rt.trim.u,
-               Vector::Zero(3), nullptr, &y);
+               Vector::Zero(m.num_disturbances()), nullptr, &y);
     torque += y(iq) / K;
     speed += y(ispeed) / K;
     phi_range = std::max(phi_range, std::abs(rt.trim.orbit[k](iphi)));

@@ -44,7 +44,7 @@ double thrust_at(const RotorParameters& p, double theta, double t) {
   const RotorModel m(p);
   Vector y, u = Vector::Zero(3);
   u(0) = theta;
-  m.evaluate(t, Vector::Zero(m.num_states()), u, Vector::Zero(3), nullptr, &y);
+  m.evaluate(t, Vector::Zero(m.num_states()), u, Vector::Zero(m.num_disturbances()), nullptr, &y);
   return y(find_signal(m.outputs(), "thrust"));
 }
 
@@ -102,13 +102,49 @@ TEST(WindTurbine, MomentumInductionSatisfiesAxialMomentumTheory) {
   Vector y;
   for (size_t k = 0; k < rt.trim.orbit.size(); ++k) {
     m.evaluate(m.period() * static_cast<double>(k) / static_cast<double>(rt.trim.orbit.size()),
-               rt.trim.orbit[k], rt.trim.u, Vector::Zero(3), nullptr, &y);
+               rt.trim.orbit[k], rt.trim.u, Vector::Zero(m.num_disturbances()), nullptr, &y);
     thrust += y(find_signal(m.outputs(), "thrust")) / static_cast<double>(rt.trim.orbit.size());
   }
   const double R = s.rotor.radius, V = s.rotor.wind_speed, a = rt.rotor.axial_induction;
   const double CT = -thrust / (0.5 * s.rotor.air_density * pi * R * R * V * V);
   EXPECT_GT(a, 0.05);
   EXPECT_NEAR(4.0 * a * (1.0 - a), CT, 1e-8);
+}
+
+// The wind_speed disturbance perturbs the hub-height wind speed with the induction held (frozen
+// wake): its columns of the exact linearization (G, H) equal central differences of models
+// rebuilt at V +- dV, in sheared, yawed wind, at a flapped and lagged state.
+TEST(WindTurbine, WindSpeedDisturbanceIsTheHubHeightWindSpeed) {
+  RotorParameters p = turbine(3);
+  p.lag = true;
+  p.lag_spring = 1e8;
+  p.aero = BladeAero::nonlinear;
+  p.wind_shear = 0.2;
+  p.hub_height = 90.0;
+  p.yaw = 0.15;
+  const RotorModel m(p);
+  ASSERT_EQ(m.num_disturbances(), 4);
+  const int iw = require_signal(m.disturbances(), "wind_speed", "disturbance");
+  Vector x(m.num_states());
+  for (Eigen::Index i = 0; i < x.size(); ++i) x(i) = 0.01 * std::cos(0.8 * i + 0.3);
+  Vector u = Vector::Zero(3);
+  u(0) = 0.05;
+  const double t = 0.4, dV = 1e-4;
+  Jacobians J;
+  ASSERT_TRUE(m.exact_jacobians(t, x, u, Vector::Zero(4), &J));
+  Vector fp, yp, fm, ym;
+  RotorParameters hi = p, lo = p;
+  hi.wind_speed += dV;
+  lo.wind_speed -= dV;
+  RotorModel(hi).evaluate(t, x, u, Vector::Zero(4), &fp, &yp);
+  RotorModel(lo).evaluate(t, x, u, Vector::Zero(4), &fm, &ym);
+  const Vector g = (fp - fm) / (2 * dV), h = (yp - ym) / (2 * dV);
+  EXPECT_LT((J.G.col(iw) - g).norm(), 1e-6 * g.norm());
+  EXPECT_LT((J.H.col(iw) - h).norm(), 1e-6 * h.norm());
+  EXPECT_GT(g.norm(), 0.0);
+  // A helicopter rotor has no wind_speed disturbance, and a wrong-size w is an error.
+  EXPECT_EQ(find_signal(RotorModel(RotorParameters()).disturbances(), "wind_speed"), -1);
+  EXPECT_THROW(m.evaluate(t, x, u, Vector::Zero(3), &fp, nullptr), DimensionError);
 }
 
 TEST(WindTurbine, SettingsAreCheckedWithTheirNames) {
