@@ -18,36 +18,12 @@ class RotorRelinearizable final : public RelinearizableModel {
   explicit RotorRelinearizable(RotorSpec spec) : spec_(std::move(spec)) {}
 
   std::vector<std::string> parameters() const override {
-    std::vector<std::string> names = {
-        std::string(op::rotor_speed), "advance_ratio", "inflow_ratio", "shaft_angle",
-        std::string(op::density),     "theta0",        "theta1c",      "theta1s"};
-    if (spec_.rotor.wind_turbine)
-      for (const char* n : {"wind_speed", "wind_shear", "yaw", "axial_induction"})
-        names.emplace_back(n);
-    if (spec_.rotor.rotor_speed_dof) names.emplace_back(spec_.rotor.torque_input_name());
+    std::vector<std::string> names;
+    for (const OperatingParameter& p : nominal().parameters) names.push_back(p.name);
     return names;
   }
 
-  OperatingPoint nominal() const override {
-    const RotorParameters& p = spec_.rotor;
-    OperatingPoint op;
-    op.set(op::rotor_speed, p.rotor_speed, "rad/s");
-    op.set("advance_ratio", p.advance_ratio, "");
-    op.set("inflow_ratio", p.inflow_ratio, "");
-    op.set("shaft_angle", p.shaft_angle, "rad");
-    op.set(op::density, p.air_density, "kg/m^3");
-    op.set("theta0", spec_.controls(0), "rad");
-    op.set("theta1c", spec_.controls(1), "rad");
-    op.set("theta1s", spec_.controls(2), "rad");
-    if (p.rotor_speed_dof) op.set(p.torque_input_name(), spec_.controls(3), "N*m");
-    if (p.wind_turbine) {
-      op.set(op::wind_speed, p.wind_speed, "m/s");
-      op.set("wind_shear", p.wind_shear, "");
-      op.set("yaw", p.yaw, "rad");
-      op.set("axial_induction", p.axial_induction, "");
-    }
-    return op;
-  }
+  OperatingPoint nominal() const override { return rotor_operating_parameters(spec_); }
 
   StateSpace linearize(const OperatingPoint& point) const override {
     RotorSpec spec = spec_;

@@ -459,46 +459,80 @@ RotorSpec read_rotor_spec(const fs::path& path) {
   return s;
 }
 
+namespace {
+
+// The operating-point parameters of a rotor spec: one table for --at (apply_override) and the
+// re-linearizer's parameter list and nominal point (rotor_operating_parameters).
+struct OperatingField {
+  const char* name;
+  const char* alias;  // also accepted by --at (the model-file key), or nullptr
+  const char* unit;
+  double& (*value)(RotorSpec&);
+  bool (*applies)(const RotorParameters&);
+};
+
+bool always(const RotorParameters&) { return true; }
+bool turbine(const RotorParameters& p) { return p.wind_turbine; }
+
+const std::vector<OperatingField>& operating_fields() {
+  static const std::vector<OperatingField> fields{
+      {"rotor_speed", nullptr, "rad/s", [](RotorSpec& s) -> double& { return s.rotor.rotor_speed; },
+       always},
+      {"advance_ratio", nullptr, "", [](RotorSpec& s) -> double& { return s.rotor.advance_ratio; },
+       always},
+      {"inflow_ratio", nullptr, "", [](RotorSpec& s) -> double& { return s.rotor.inflow_ratio; },
+       always},
+      {"shaft_angle", nullptr, "rad", [](RotorSpec& s) -> double& { return s.rotor.shaft_angle; },
+       always},
+      {"rho", "air_density", "kg/m^3", [](RotorSpec& s) -> double& { return s.rotor.air_density; },
+       always},
+      {"theta0", nullptr, "rad", [](RotorSpec& s) -> double& { return s.controls(0); }, always},
+      {"theta1c", nullptr, "rad", [](RotorSpec& s) -> double& { return s.controls(1); }, always},
+      {"theta1s", nullptr, "rad", [](RotorSpec& s) -> double& { return s.controls(2); }, always},
+      {"engine_torque", nullptr, "N*m", [](RotorSpec& s) -> double& { return s.controls(3); },
+       [](const RotorParameters& p) { return p.rotor_speed_dof && !p.wind_turbine; }},
+      {"generator_torque", nullptr, "N*m", [](RotorSpec& s) -> double& { return s.controls(3); },
+       [](const RotorParameters& p) { return p.rotor_speed_dof && p.wind_turbine; }},
+      {"wind_speed", nullptr, "m/s", [](RotorSpec& s) -> double& { return s.rotor.wind_speed; },
+       turbine},
+      {"wind_shear", nullptr, "", [](RotorSpec& s) -> double& { return s.rotor.wind_shear; },
+       turbine},
+      {"yaw", nullptr, "rad", [](RotorSpec& s) -> double& { return s.rotor.yaw; }, turbine},
+      {"axial_induction", nullptr, "",
+       [](RotorSpec& s) -> double& { return s.rotor.axial_induction; }, turbine},
+  };
+  return fields;
+}
+
+}  // namespace
+
+OperatingPoint rotor_operating_parameters(const RotorSpec& spec) {
+  RotorSpec copy = spec;  // the accessors hand out references
+  OperatingPoint op;
+  for (const OperatingField& f : operating_fields())
+    if (f.applies(spec.rotor)) op.set(f.name, f.value(copy), f.unit);
+  return op;
+}
+
 void apply_override(RotorSpec& s, const std::string& name, double v) {
-  RotorParameters& p = s.rotor;
-  if (name == "rotor_speed")
-    p.rotor_speed = v;
-  else if (name == "advance_ratio")
-    p.advance_ratio = v;
-  else if (name == "inflow_ratio")
-    p.inflow_ratio = v;
-  else if (name == "shaft_angle")
-    p.shaft_angle = v;
-  else if (name == "air_density" || name == "rho")
-    p.air_density = v;
-  else if (name == "theta0")
-    s.controls(0) = v;
-  else if (name == "theta1c")
-    s.controls(1) = v;
-  else if (name == "theta1s")
-    s.controls(2) = v;
-  else if (name == "azimuths") {
+  if (name == "azimuths") {
     if (!(v >= 2) || v != std::floor(v))
       throw InputError("--at: azimuths = " + format_double(v) + ", expected a whole number >= 2");
     s.azimuths = static_cast<int>(v);
-  } else if (p.rotor_speed_dof && name == p.torque_input_name())
-    s.controls(3) = v;
-  else if (p.wind_turbine && name == "wind_speed")
-    p.wind_speed = v;
-  else if (p.wind_turbine && name == "wind_shear")
-    p.wind_shear = v;
-  else if (p.wind_turbine && name == "yaw")
-    p.yaw = v;
-  else if (p.wind_turbine && name == "axial_induction")
-    p.axial_induction = v;
-  else
-    throw InputError(
-        "--at: unknown parameter '" + name +
-        "'; a rotor model takes rotor_speed, advance_ratio, inflow_ratio, shaft_angle, "
-        "air_density, theta0, theta1c, theta1s, azimuths (a wind turbine also wind_speed, "
-        "wind_shear, yaw, axial_induction; with rotor.drivetrain also engine_torque or "
-        "generator_torque)");
-  p.validate();
+    return;
+  }
+  std::string known;
+  for (const OperatingField& f : operating_fields()) {
+    if (!f.applies(s.rotor)) continue;
+    if (name == f.name || (f.alias && name == f.alias)) {
+      f.value(s) = v;
+      s.rotor.validate();
+      return;
+    }
+    known += std::string(f.name) + (f.alias ? std::string(" (or ") + f.alias + ")" : "") + ", ";
+  }
+  throw InputError("--at: unknown parameter '" + name + "'; this rotor model takes " + known +
+                   "azimuths");
 }
 
 RotorTrim trim_rotor(const RotorSpec& spec) {

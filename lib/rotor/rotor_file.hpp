@@ -43,9 +43,15 @@ RotorSpec read_rotor_spec(const std::filesystem::path& path);
 /// True when the YAML file declares `kind: rotor`.
 bool is_rotor_file(const std::filesystem::path& path);
 
-/// Applies `name=value` overrides (rotor_speed, advance_ratio, inflow_ratio, shaft_angle,
-/// theta0, theta1c, theta1s, air_density, azimuths; engine_torque or generator_torque with the
-/// rotor-speed DOF); throws InputError for unknown names.
+/// The operating-point parameters of the spec with their values and units: what `--at` and
+/// the sweeps of ase-rlocus and ase-tune set. rotor_speed, advance_ratio, inflow_ratio,
+/// shaft_angle, rho (air density), theta0, theta1c, theta1s; a wind turbine also wind_speed,
+/// wind_shear, yaw, axial_induction; with the rotor-speed DOF engine_torque or generator_torque.
+OperatingPoint rotor_operating_parameters(const RotorSpec& spec);
+
+/// Applies a `name=value` override: a parameter of rotor_operating_parameters() (air_density is
+/// accepted for rho, as in the model file) or azimuths; throws InputError listing the names this
+/// spec takes for an unknown one.
 void apply_override(RotorSpec& spec, const std::string& name, double value);
 
 /// Result of trimming a rotor, with the inflow found (momentum) and the model at trim.
