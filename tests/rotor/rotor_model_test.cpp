@@ -22,6 +22,14 @@ RotorParameters coupled_rotor() {
   return p;
 }
 
+// A state away from the trim (every DOF and rate displaced) and all three pitch controls set.
+Vector displaced_state(int n) {
+  Vector x(n);
+  for (int i = 0; i < n; ++i) x(i) = 0.02 * std::sin(1.3 * i + 0.4);
+  return x;
+}
+Vector pitched_controls() { return (Vector(3) << 0.12, 0.02, -0.03).finished(); }
+
 TEST(RotorModel, SignalsAreTaggedForMbc) {
   RotorModel m(coupled_rotor());
   ASSERT_EQ(m.num_dofs(), 10);
@@ -41,10 +49,8 @@ TEST(RotorModel, SignalsAreTaggedForMbc) {
 // The issue asks that AD and finite-difference Jacobians agree to 1e-6 relative.
 TEST(RotorModel, AutoDiffAndFiniteDifferenceJacobiansAgree) {
   RotorModel m(coupled_rotor());
-  Vector x(20);
-  for (int i = 0; i < 20; ++i) x(i) = 0.02 * std::sin(1.3 * i + 0.4);
-  Vector u(3);
-  u << 0.12, 0.02, -0.03;
+  const Vector x = displaced_state(20);
+  const Vector u = pitched_controls();
   Vector w(3);
   w << 1.0, -0.5, 2.0;
   const double t = 0.037;
@@ -64,10 +70,8 @@ TEST(RotorModel, LoadOutputsAreConsistent) {
   p.shaft_angle = 0.07;
   RotorModel m(p);
   const int N = p.num_blades;
-  Vector x(20);
-  for (int i = 0; i < 20; ++i) x(i) = 0.02 * std::sin(1.3 * i + 0.4);
-  Vector u(3);
-  u << 0.12, 0.02, -0.03;
+  const Vector x = displaced_state(20);
+  const Vector u = pitched_controls();
   Vector y;
   const double t = 0.037;
   m.evaluate(t, x, u, Vector::Zero(3), nullptr, &y);
@@ -108,10 +112,8 @@ TEST(RotorModel, LoadOutputsAreConsistent) {
 // own column, and a negative step is an error.
 TEST(RotorModel, FiniteDifferenceStepsPerVariable) {
   RotorModel m(coupled_rotor());
-  Vector x(20);
-  for (int i = 0; i < 20; ++i) x(i) = 0.02 * std::sin(1.3 * i + 0.4);
-  Vector u(3);
-  u << 0.12, 0.02, -0.03;
+  const Vector x = displaced_state(20);
+  const Vector u = pitched_controls();
   const Vector w = Vector::Zero(3);
   LinearizationOptions o;
   const Jacobians base = finite_difference_jacobians(m, 0.01, x, u, w, o);
@@ -149,8 +151,7 @@ TEST(RotorModel, IndividualPitchIsTheSwashplateBladeByBlade) {
   EXPECT_EQ(m.inputs()[3].name, "pitch_1");
   EXPECT_EQ(m.inputs()[3].frame, Frame::rotating);
   EXPECT_EQ(m.inputs()[3 + N - 1].blade, N);
-  Vector x(20);
-  for (int i = 0; i < 20; ++i) x(i) = 0.02 * std::sin(1.3 * i + 0.4);
+  const Vector x = displaced_state(20);
   const double t = 0.037, th0 = 0.12, th1c = 0.02, th1s = -0.03;
   Vector swash = Vector::Zero(3 + N), blade = Vector::Zero(3 + N);
   swash << th0, th1c, th1s, Vector::Zero(N);
