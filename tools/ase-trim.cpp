@@ -40,16 +40,12 @@ int main(int argc, char** argv) {
     j["model"] = spec.name;
     j["converged"] = r.converged;
     if (!r.converged) j["message"] = r.message;
-    // Pitt-Peters: the mean inflow is the non-induced part lambda_f = inflow_ratio + mu
-    // tan(alpha_s) plus the mean of the lambda_0 state.
+    // The model's inflow_ratio output is the total mean inflow (with Pitt-Peters the non-induced
+    // part lambda_f plus lambda_0); a wind turbine has none (its induction is reported instead).
     const Eigen::Index lambda0 = 2 * model.num_dofs();
-    double mean_inflow = rt.rotor.inflow_ratio;
-    if (rt.rotor.dynamic_inflow && !r.orbit.empty()) {
-      mean_inflow += rt.rotor.advance_ratio * std::tan(rt.rotor.shaft_angle);
-      double sum = 0.0;
-      for (const auto& x : r.orbit) sum += x(lambda0);
-      mean_inflow += sum / static_cast<double>(r.orbit.size());
-    }
+    const int inflow_output = find_signal(model.outputs(), "inflow_ratio");
+    const double mean_inflow =
+        inflow_output >= 0 ? orbit_output_averages(model, r)(inflow_output) : rt.rotor.inflow_ratio;
     j["inflow_ratio"] = mean_inflow;
     if (rt.rotor.wind_turbine) j["axial_induction"] = rt.rotor.axial_induction;
     j["newton_iterations"] = rt.newton_iterations;

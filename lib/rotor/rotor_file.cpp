@@ -175,6 +175,13 @@ const std::vector<TrimParameterField>& rotor_trim_parameter_fields() {
   return fields;
 }
 
+// Sets the trim parameters (TrimParameters::names' order) in `rotor`.
+void set_trim_parameters(RotorParameters& rotor, const Vector& values) {
+  const auto& fields = rotor_trim_parameter_fields();
+  for (size_t i = 0; i < fields.size(); ++i)
+    rotor.*fields[i].field = values(static_cast<Eigen::Index>(i));
+}
+
 TrimParameters rotor_trim_parameters(const RotorParameters& rotor) {
   TrimParameters t;
   const auto& fields = rotor_trim_parameter_fields();
@@ -185,8 +192,7 @@ TrimParameters rotor_trim_parameters(const RotorParameters& rotor) {
   }
   t.build = [rotor](const Vector& values) {
     RotorParameters p = rotor;
-    const auto& f = rotor_trim_parameter_fields();
-    for (size_t i = 0; i < f.size(); ++i) p.*f[i].field = values(static_cast<Eigen::Index>(i));
+    set_trim_parameters(p, values);
     return std::make_unique<RotorModel>(p);
   };
   return t;
@@ -266,12 +272,6 @@ RotorSpec read_rotor_spec(const fs::path& path) {
   check_keys(r, "/operating_point",
              {"rotor_speed", "advance_ratio", "inflow_ratio", "inflow", "shaft_angle",
               "air_density", "wind_speed", "wind_shear", "hub_height", "yaw", "axial_induction"});
-  std::vector<std::string> control_keys = {"theta0", "theta1c", "theta1s", "engine_torque",
-                                           "generator_torque"};
-  const int blades = r.integer("/rotor/num_blades", RotorParameters().num_blades);
-  if (r.boolean("/rotor/individual_pitch", false))
-    for (int b = 1; b <= blades; ++b) control_keys.push_back("pitch_" + std::to_string(b));
-  check_keys(r, "/controls", control_keys);
   check_keys(r, "/trim", {"variables", "targets", "steps_per_rev", "max_iterations", "tolerance"});
   check_keys(r, "/linearize", {"azimuths", "aliasing_tolerance"});
   RotorSpec s;
@@ -383,6 +383,11 @@ RotorSpec read_rotor_spec(const fs::path& path) {
       r.fail(ptr, std::string(p.wind_turbine ? "a wind turbine" : "a helicopter rotor") +
                       " takes " + torque_input);
   }
+  std::vector<std::string> control_keys = {"theta0", "theta1c", "theta1s", "engine_torque",
+                                           "generator_torque"};
+  if (p.individual_pitch)
+    for (int b = 1; b <= p.num_blades; ++b) control_keys.push_back("pitch_" + std::to_string(b));
+  check_keys(r, "/controls", control_keys);
   const int first_pitch = p.rotor_speed_dof ? 4 : 3;
   s.controls = Vector::Zero(first_pitch + (p.individual_pitch ? p.num_blades : 0));
   s.controls(0) = r.number("/controls/theta0", 0.0);
@@ -535,6 +540,18 @@ void apply_override(RotorSpec& s, const std::string& name, double v) {
                    "azimuths");
 }
 
+Vector orbit_output_averages(const RotorModel& model, const TrimResult& trim) {
+  const Vector w = Vector::Zero(model.num_disturbances());
+  const auto n = static_cast<double>(trim.orbit.size());
+  Vector sum = Vector::Zero(model.num_outputs()), y;
+  for (size_t k = 0; k < trim.orbit.size(); ++k) {
+    model.evaluate(model.period() * static_cast<double>(k) / n, trim.orbit[k], trim.u, w, nullptr,
+                   &y);
+    sum += y;
+  }
+  return sum / n;
+}
+
 RotorTrim trim_rotor(const RotorSpec& spec) {
   RotorTrim out;
   out.rotor = spec.rotor;
@@ -559,25 +576,16 @@ RotorTrim trim_rotor(const RotorSpec& spec) {
     const Vector w = Vector::Zero(model.num_disturbances());
     out.trim = trim_periodic(model, u, w, spec.trim_variables, spec.trim_targets, spec.trim_options,
                              x_guess, &params);
-    for (size_t i = 0; i < params.names.size(); ++i)
-      out.rotor.*rotor_trim_parameter_fields()[i].field =
-          out.trim.parameters(static_cast<Eigen::Index>(i));
+    set_trim_parameters(out.rotor, out.trim.parameters);
     out.inflow_iterations = it + 1;
     out.newton_iterations += static_cast<int>(out.trim.history.size()) - 1;
     if (spec.inflow != InflowModel::momentum || !out.trim.converged) return out;
     // Momentum theory (helicopter: Glauert's forward-flight form; wind turbine: axial momentum
     // CT = 4 a (1 - a) with CT = T_downwind / (rho pi R^2 V^2 / 2)); thrust and CT are trimmed
     // period averages.
-    Vector y;
-    double CT = 0.0, thrust = 0.0;
-    const int ct = find_signal(model.outputs(), "CT"), th = find_signal(model.outputs(), "thrust");
-    for (size_t k = 0; k < out.trim.orbit.size(); ++k) {
-      model.evaluate(
-          model.period() * static_cast<double>(k) / static_cast<double>(out.trim.orbit.size()),
-          out.trim.orbit[k], out.trim.u, w, nullptr, &y);
-      CT += y(ct) / static_cast<double>(out.trim.orbit.size());
-      thrust += y(th) / static_cast<double>(out.trim.orbit.size());
-    }
+    const Vector averages = orbit_output_averages(model, out.trim);
+    const double CT = averages(find_signal(model.outputs(), "CT")),
+                 thrust = averages(find_signal(model.outputs(), "thrust"));
     double& unknown = turbine ? out.rotor.axial_induction : out.rotor.inflow_ratio;
     double target = 0.0;
     if (turbine) {

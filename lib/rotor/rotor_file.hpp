@@ -62,6 +62,10 @@ struct RotorTrim {
   int newton_iterations = 0;  ///< over all inflow iterations
 };
 
+/// Averages of every output of `model` over the stations of a trimmed orbit (evenly spaced over
+/// one revolution), with no disturbance.
+Vector orbit_output_averages(const RotorModel& model, const TrimResult& trim);
+
 /// Trims the rotor: periodic trim of the controls to the targets, wrapped in a fixed-point
 /// iteration on the momentum inflow when InflowModel::momentum; with Pitt-Peters the inflow
 /// states are part of the periodic orbit (started from lambda_0 = 0.05).

@@ -27,16 +27,7 @@ namespace {
 // Period means of the named outputs along the trimmed orbit.
 double mean_output(const RotorTrim& rt, const std::string& name) {
   const RotorModel model(rt.rotor);
-  const int i = require_signal(model.outputs(), name, "output");
-  double sum = 0.0;
-  Vector y;
-  const auto& orbit = rt.trim.orbit;
-  for (size_t k = 0; k < orbit.size(); ++k) {
-    model.evaluate(model.period() * static_cast<double>(k) / static_cast<double>(orbit.size()),
-                   orbit[k], rt.trim.u, Vector::Zero(3), nullptr, &y);
-    sum += y(i);
-  }
-  return sum / static_cast<double>(orbit.size());
+  return orbit_output_averages(model, rt.trim)(require_signal(model.outputs(), name, "output"));
 }
 
 RotorSpec propulsive_trim_spec(double weight, double drag) {
