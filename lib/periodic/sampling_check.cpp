@@ -45,6 +45,9 @@ SamplingCheck check_sampling(const PeriodicStateSpace& stations,
   SamplingCheck c;
   const PeriodicInterpolation interp(stations);
   const int n = stations.num_samples();
+  std::vector<StateSpace> interpolated;  // the stations' interpolant at each midpoint, once
+  for (int k = 0; k < n; ++k)
+    interpolated.push_back(interp.evaluate(midpoints.azimuths()[static_cast<size_t>(k)]));
   for (const NamedMatrix& m : kMatrices) {
     double scale = 0.0;
     for (int k = 0; k < n; ++k)
@@ -54,7 +57,9 @@ SamplingCheck check_sampling(const PeriodicStateSpace& stations,
     for (int k = 0; k < n; ++k) {
       const double psi = midpoints.azimuths()[static_cast<size_t>(k)];
       const double err =
-          ((interp.evaluate(psi).*m.get)() - (midpoints.sample(k).*m.get)()).norm() / scale;
+          ((interpolated[static_cast<size_t>(k)].*m.get)() - (midpoints.sample(k).*m.get)())
+              .norm() /
+          scale;
       if (err > c.relative_error) {
         c.relative_error = err;
         c.azimuth = psi;
