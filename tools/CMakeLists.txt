@@ -1,5 +1,6 @@
 # One thin main per tool: parse, call the library, write files. Binaries land in build/bin/.
-add_library(asekit_toolsupport STATIC support/tool_main.cpp support/operating_overrides.cpp)
+add_library(asekit_toolsupport STATIC support/tool_main.cpp support/tool_output.cpp
+            support/operating_overrides.cpp)
 target_include_directories(asekit_toolsupport PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)
 target_link_libraries(asekit_toolsupport PUBLIC asekit_io CLI11::CLI11)
 configure_file(support/version.hpp.in ${PROJECT_BINARY_DIR}/generated/ase_version.hpp @ONLY)

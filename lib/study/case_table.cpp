@@ -4,48 +4,10 @@
 #include <set>
 
 #include "asekit/core/error.hpp"
-#include "asekit/study/detail/csv_line.hpp"
+#include "asekit/io/text_fields.hpp"
 
 namespace ase {
 
-namespace detail {
-
-bool split_csv_line(const std::string& line, std::vector<std::string>& fields) {
-  fields.clear();
-  std::string cur;
-  bool quoted = false;
-  for (std::size_t i = 0; i < line.size(); ++i) {
-    const char c = line[i];
-    if (quoted) {
-      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
-        cur += '"';
-        ++i;
-      } else if (c == '"') {
-        quoted = false;
-      } else {
-        cur += c;
-      }
-    } else if (c == '"') {
-      quoted = true;
-    } else if (c == ',') {
-      fields.push_back(cur);
-      cur.clear();
-    } else {
-      cur += c;
-    }
-  }
-  fields.push_back(cur);
-  return !quoted;
-}
-
-std::string csv_quote(const std::string& field) {
-  if (field.find_first_of(",\"") == std::string::npos) return field;
-  std::string q = "\"";
-  for (char c : field) q += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return q + "\"";
-}
-
-}  // namespace detail
 
 namespace {
 
@@ -165,7 +127,7 @@ CaseTable csv_cases(const std::filesystem::path& file, const std::vector<std::st
     ++lineno;
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.empty()) continue;
-    if (!detail::split_csv_line(line, header))
+    if (!split_csv_line(line, header))
       throw InputError(f + ": line " + std::to_string(lineno) + ": unterminated quote");
   }
   if (header.empty()) throw InputError(f + ": empty (expected a header line of parameter names)");
@@ -184,7 +146,7 @@ CaseTable csv_cases(const std::filesystem::path& file, const std::vector<std::st
     ++lineno;
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.find_first_not_of(" \t") == std::string::npos) continue;
-    if (!detail::split_csv_line(line, fields))
+    if (!split_csv_line(line, fields))
       throw InputError(f + ": line " + std::to_string(lineno) + ": unterminated quote");
     if (fields.size() != header.size())
       throw InputError(f + ": line " + std::to_string(lineno) + ": " +

@@ -17,7 +17,7 @@
 #include <thread>
 
 #include "asekit/core/error.hpp"
-#include "asekit/study/detail/csv_line.hpp"
+#include "asekit/io/text_fields.hpp"
 
 #ifdef ASE_HAVE_MPI
 #include <mpi.h>
@@ -62,24 +62,7 @@ bool json_number(const std::string& s) {
   return std::regex_match(s, re);
 }
 
-std::string json_string(const std::string& s) {
-  std::string q = "\"";
-  for (unsigned char c : s) {
-    if (c == '"' || c == '\\') {
-      q += '\\';
-      q += static_cast<char>(c);
-    } else if (c < 0x20) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\u%04x", c);
-      q += buf;
-    } else {
-      q += static_cast<char>(c);
-    }
-  }
-  return q + "\"";
-}
-
-std::string json_value(const std::string& s) { return json_number(s) ? s : json_string(s); }
+std::string json_value(const std::string& s) { return json_number(s) ? s : json_quote(s); }
 
 void write_all(int fd, const std::string& text, const std::filesystem::path& file, bool sync) {
   const char* p = text.data();
@@ -156,7 +139,7 @@ void scan(TableFile& t, const std::string& header, const std::vector<std::size_t
     if (t.json) {
       failed = line.find(",\"error\":\"\"}") == std::string::npos;
     } else {
-      detail::split_csv_line(line, fields);
+      split_csv_line(line, fields);
       failed = !fields.back().empty();
     }
     t.row_failed.push_back(failed);
@@ -227,16 +210,16 @@ class TableWriter {
     std::string csv = std::to_string(k + 1);
     std::string js = "{\"case\":" + std::to_string(k + 1);
     for (std::size_t i = 0; i < params.size(); ++i) {
-      csv += ',' + detail::csv_quote(params[i]);
-      js += ',' + json_string(cases_.names[i]) + ':' + json_value(params[i]);
+      csv += ',' + csv_quote(params[i]);
+      js += ',' + json_quote(cases_.names[i]) + ':' + json_value(params[i]);
     }
     for (std::size_t i = 0; i < cols.size(); ++i) {
       const std::string v = o.error.empty() ? o.values[i] : "";
-      csv += ',' + detail::csv_quote(v);
-      js += ',' + json_string(cols[i]) + ':' + (o.error.empty() ? json_value(v) : "null");
+      csv += ',' + csv_quote(v);
+      js += ',' + json_quote(cols[i]) + ':' + (o.error.empty() ? json_value(v) : "null");
     }
-    csv += ',' + detail::csv_quote(o.error) + '\n';
-    js += ",\"error\":" + json_string(o.error) + "}\n";
+    csv += ',' + csv_quote(o.error) + '\n';
+    js += ",\"error\":" + json_quote(o.error) + "}\n";
     write_all(files_[0].fd, csv, files_[0].path, o_.sync);
     if (files_.size() > 1) write_all(files_[1].fd, js, files_[1].path, o_.sync);
   }
@@ -278,8 +261,8 @@ struct Tracker {
 
 std::string study_csv_header(const CaseTable& cases, const std::vector<std::string>& results) {
   std::string h = "case";
-  for (const auto& n : cases.names) h += ',' + detail::csv_quote(n);
-  for (const auto& n : results) h += ',' + detail::csv_quote(n);
+  for (const auto& n : cases.names) h += ',' + csv_quote(n);
+  for (const auto& n : results) h += ',' + csv_quote(n);
   return h + ",error";
 }
 
