@@ -16,27 +16,64 @@
 namespace ase {
 
 namespace {
-/// The keys of a control-loop element of each kind (an element reads only its own parameters:
-/// a `gain` or `k` on a notch was silently ignored).
-void check_element_keys(const Node& e) {
+/// One control-loop element in asekit's controller vocabulary (control/controller_element.hpp):
+/// `kind` plus that kind's parameters (k optional, 1 by default; the others required), `tf`
+/// with numerator and denominator, `state_space` with A, B, C, D. The spellings of earlier
+/// releases (lead_lag zero/pole, notch zeta_zero/zeta_pole, gain `gain`, `ss`) are errors that
+/// say how to convert, so an old file cannot silently mean something else.
+control::ControllerElement read_loop_element(const aero_detail::Reader& r, const std::string& q) {
+  const Node e = r.at(q);
+  if (!e.is_mapping()) e.fail_expected("a mapping {kind, parameters}");
   const std::string kind = e["kind"].text();
-  if (kind == "gain")
-    e.keys({"kind", "gain"});
-  else if (kind == "notch")
-    e.keys({"kind", "omega", "zeta_zero", "zeta_pole"});
-  else if (kind == "lead_lag")
-    e.keys({"kind", "zero", "pole"});
-  else if (kind == "second_order")
-    e.keys({"kind", "omega", "zeta"});
-  else if (kind == "first_order")
-    e.keys({"kind", "pole"});
-  else if (kind == "tf")
+  const std::string where = "element";
+  if (kind == "tf") {
     e.keys({"kind", "numerator", "denominator"});
-  else if (kind == "ss")
+    return transfer_function_element(r.numbers(q + "/numerator"), r.numbers(q + "/denominator"),
+                                     where);
+  }
+  if (kind == "state_space" || kind == "ss") {
+    if (kind == "ss")
+      e["kind"].fail("'ss'", "'state_space' (asekit's controller vocabulary, as ase-tune writes)");
     e.keys({"kind", "A", "B", "C", "D"});
-  else
+    const auto nx = static_cast<Eigen::Index>(e["A"].size());
+    const Node b = e["B"], c = e["C"];
+    const auto nu = static_cast<Eigen::Index>(nx > 0 ? b[std::size_t{0}].size() : e["D"][std::size_t{0}].size());
+    const auto ny = static_cast<Eigen::Index>(nx > 0 ? c.size() : e["D"].size());
+    return state_space_element(r.matrix(q + "/A", nx, nx), r.matrix(q + "/B", nx, nu),
+                               r.matrix(q + "/C", ny, nx), r.matrix(q + "/D", ny, nu), where);
+  }
+  control::ElementKind k{};
+  try {
+    k = control::element_kind_from_string(kind);
+  } catch (const InputError&) {
     e["kind"].fail_expected(
-        "an element kind: gain, notch, lead_lag, second_order, first_order, tf or ss");
+        "an element kind: gain, lead_lag, washout, first_order, notch, second_order, "
+        "state_space or tf");
+  }
+  const std::vector<std::string> names = control::element_parameter_names(k);
+  const char* hint = nullptr;
+  if (k == control::ElementKind::lead_lag && (e.has("zero") || e.has("pole")))
+    hint = "lead_lag is k (T1 s + 1) / (T2 s + 1) with T1, T2 in s; the earlier "
+           "(s/zero + 1)/(s/pole + 1) is k = 1, T1 = 1/zero, T2 = 1/pole";
+  else if (k == control::ElementKind::notch && (e.has("zeta_zero") || e.has("zeta_pole")))
+    hint = "notch takes omega (rad/s), zeta_z and zeta_p (zeta_zero and zeta_pole renamed)";
+  else if (e.has("gain"))
+    hint = "the gain of an element is `k` (asekit's controller vocabulary, as ase-tune writes)";
+  else if (k == control::ElementKind::first_order && e.has("pole"))
+    hint = "first_order is k / (tau s + 1) with tau in s; the earlier pole/(s + pole) is "
+           "k = 1, tau = 1/pole";
+  if (hint) e.fail(hint);
+  std::vector<std::string> allowed{"kind"};
+  allowed.insert(allowed.end(), names.begin(), names.end());
+  e.keys(allowed);
+  std::vector<double> theta;
+  for (const auto& n : names)
+    theta.push_back(n == "k" ? r.number_or(q + "/k", 1.0) : r.number(q + "/" + n));
+  try {
+    return loop_element(k, theta, where);
+  } catch (const InputError& err) {
+    r.fail(q, err.what());
+  }
 }
 /// Reads `actuators` (a mapping surface -> {numerator, denominator}); the outputs are read by
 /// the caller, which has the mode shapes; here only their layout is checked.
@@ -70,36 +107,20 @@ void read_channels(const aero_detail::Reader& r, AeroelasticSetup& s) {
     for (std::size_t i = 0; i < r.at("/control_loops").size(); ++i) {
       const std::string p = "/control_loops/" + std::to_string(i);
       r.keys(p, {"name", "from", "to", "elements"});
-      ControlLoop loop{r.text(p + "/name"), r.text(p + "/from"), r.text(p + "/to"), {}};
+      // `from` and `to` name one signal or a list of signals (a MIMO loop).
+      auto signal_names = [&](const std::string& key) {
+        return r.at(p + key).is_list() ? r.names(p + key)
+                                       : std::vector<std::string>{r.text(p + key)};
+      };
+      ControlLoop loop{r.text(p + "/name"), signal_names("/from"), signal_names("/to"), {}};
       const Node el = r.at(p + "/elements");
       if (!el.is_list() || el.size() == 0) el.fail_expected("a non-empty list of elements");
-      for (std::size_t j = 0; j < el.size(); ++j) {
-        const std::string q = p + "/elements/" + std::to_string(j);
-        check_element_keys(el[j]);
-        ControlElement e;
-        e.kind = r.text(q + "/kind");
-        e.gain = r.number_or(q + "/gain", 1.0);
-        e.omega = r.number_or(q + "/omega", 0.0);
-        e.zeta = r.number_or(q + "/zeta", 0.0);
-        e.zeta_zero = r.number_or(q + "/zeta_zero", 0.0);
-        e.zeta_pole = r.number_or(q + "/zeta_pole", 0.0);
-        e.zero = r.number_or(q + "/zero", 0.0);
-        e.pole = r.number_or(q + "/pole", 0.0);
-        if (r.has(q + "/numerator")) e.numerator = r.numbers(q + "/numerator");
-        if (r.has(q + "/denominator")) e.denominator = r.numbers(q + "/denominator");
-        if (e.kind == "ss") {
-          const auto nx = static_cast<Eigen::Index>(r.at(q + "/A").size());
-          e.A = r.matrix(q + "/A", nx, nx);
-          e.B = r.matrix(q + "/B", nx, 1);
-          e.C = r.matrix(q + "/C", 1, nx);
-          e.D = r.matrix(q + "/D", 1, 1);
-        }
-        try {
-          (void)control_element_model(e, "element");
-        } catch (const InputError& err) {
-          r.fail(q, err.what());
-        }
-        loop.elements.push_back(std::move(e));
+      for (std::size_t j = 0; j < el.size(); ++j)
+        loop.elements.push_back(read_loop_element(r, p + "/elements/" + std::to_string(j)));
+      try {
+        (void)control_loop_model(loop);  // the widths of the chain
+      } catch (const InputError& err) {
+        r.fail(p, err.what());
       }
       s.loops.push_back(std::move(loop));
     }

@@ -17,6 +17,7 @@ struct KindName {
 constexpr KindName kinds[] = {{ElementKind::gain, "gain"},
                               {ElementKind::lead_lag, "lead_lag"},
                               {ElementKind::washout, "washout"},
+                              {ElementKind::first_order, "first_order"},
                               {ElementKind::notch, "notch"},
                               {ElementKind::second_order, "second_order"},
                               {ElementKind::state_space, "state_space"}};
@@ -27,6 +28,7 @@ int fixed_states(ElementKind k) {
       return 0;
     case ElementKind::lead_lag:
     case ElementKind::washout:
+    case ElementKind::first_order:
       return 1;
     case ElementKind::notch:
     case ElementKind::second_order:
@@ -54,7 +56,8 @@ ElementKind element_kind_from_string(const std::string& text) {
   for (const auto& k : kinds)
     if (text == k.name) return k.kind;
   throw InputError("controller element kind '" + text +
-                   "': expected gain, lead_lag, washout, notch, second_order or state_space");
+                   "': expected gain, lead_lag, washout, first_order, notch, second_order or "
+                   "state_space");
 }
 
 const char* to_string(ElementKind k) {
@@ -70,6 +73,7 @@ std::vector<std::string> element_parameter_names(ElementKind k) {
     case ElementKind::lead_lag:
       return {"k", "T1", "T2"};
     case ElementKind::washout:
+    case ElementKind::first_order:
       return {"k", "tau"};
     case ElementKind::notch:
       return {"omega", "zeta_z", "zeta_p"};
@@ -168,6 +172,11 @@ Realization ControllerElement::realize(const Eigen::VectorXd& t) const {
       r.C(0, 0) = -t(0) / t(1);
       r.D(0, 0) = t(0);
       break;
+    case ElementKind::first_order:  // (k/tau) / (s + 1/tau)
+      r.A(0, 0) = -1 / t(1);
+      r.B(0, 0) = 1;
+      r.C(0, 0) = t(0) / t(1);
+      break;
     case ElementKind::notch:  // 1 + 2 (zeta_z - zeta_p) omega s / den
       companion(r, t(0), t(2));
       r.C(0, 1) = 2 * (t(1) - t(2)) * t(0);
@@ -216,6 +225,13 @@ std::vector<Realization> ControllerElement::derivatives(const Eigen::VectorXd& t
       d[0].D(0, 0) = 1;
       d[1].A(0, 0) = 1 / (tau * tau);
       d[1].C(0, 0) = k / (tau * tau);
+      break;
+    }
+    case ElementKind::first_order: {
+      const double k = t(0), tau = t(1);
+      d[0].C(0, 0) = 1 / tau;
+      d[1].A(0, 0) = 1 / (tau * tau);
+      d[1].C(0, 0) = -k / (tau * tau);
       break;
     }
     case ElementKind::notch: {

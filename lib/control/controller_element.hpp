@@ -7,10 +7,14 @@
 ///
 /// Element e (state x_e, n_e states) from measured outputs y_in to inputs u_out:
 ///   x_e' = A_e(theta) x_e + B_e(theta) y_in,   u_out += C_e(theta) x_e + D_e(theta) y_in.
+/// This is asekit's one controller vocabulary: the control loops of an aeroelastic model file
+/// (aeroelastic/control_loops.hpp) take the same kinds and parameter names, so a controller
+/// written by ase-tune can be pasted into a model file (docs/control.md, "Controller elements").
 /// Transfer functions (s in rad/s, times in s, frequencies in rad/s):
 ///   gain          theta = [k]                 k
 ///   lead_lag      theta = [k, T1, T2]         k (T1 s + 1) / (T2 s + 1)
 ///   washout       theta = [k, tau]            k tau s / (tau s + 1)
+///   first_order   theta = [k, tau]            k / (tau s + 1)       (first-order lag)
 ///   notch         theta = [omega, zeta_z, zeta_p]
 ///                                             (s^2 + 2 zeta_z omega s + omega^2) /
 ///                                             (s^2 + 2 zeta_p omega s + omega^2)
@@ -34,9 +38,10 @@
 
 namespace ase::control {
 
-enum class ElementKind { gain, lead_lag, washout, notch, second_order, state_space };
+enum class ElementKind { gain, lead_lag, washout, first_order, notch, second_order, state_space };
 
-/// "gain", "lead_lag", "washout", "notch", "second_order", "state_space"; InputError otherwise.
+/// "gain", "lead_lag", "washout", "first_order", "notch", "second_order", "state_space";
+/// InputError otherwise.
 ElementKind element_kind_from_string(const std::string& text);
 const char* to_string(ElementKind k);
 /// Names of theta for the fixed-form kinds (empty for state_space).

@@ -345,13 +345,12 @@ TEST(ModelFileKeys, MisspelledKeysAreErrorsThatListTheAllowedOnes) {
   expect_input_error(jet_transport_modal("fitt: {lags: [0.1]}\n"),
                      "key '/fitt': found an unknown key, expected one of asekit, kind, name,");
   expect_input_error(jet_transport_modal("control_loops:\n  - {name: l, from: m2, to: u, "
-                                         "elements: [{kind: gain, k: 0.0155}]}\n"),
-                     "key '/control_loops/0/elements/0/k': found an unknown key, expected one of "
-                     "kind or gain");
+                                         "elements: [{kind: gain, gain: 0.0155}]}\n"),
+                     "the gain of an element is `k`");
   expect_input_error(jet_transport_modal("control_loops:\n  - {name: l, from: m2, to: u, "
                                          "elements: [{kind: pid, gain: 1}]}\n"),
                      "key '/control_loops/0/elements/0/kind': found 'pid', expected an element "
-                     "kind: gain, notch,");
+                     "kind: gain, lead_lag,");
   expect_input_error(
       jet_transport_modal("outputs:\n  sensors: [{name: a, row: [1, 0], unt: in}]\n"),
       "key '/outputs/sensors/0/unt': found an unknown key");

@@ -38,6 +38,8 @@ TEST(ControllerElement, RealizationsMatchTransferFunctions) {
   EXPECT_NEAR(
       std::abs(tf(ElementKind::washout, Eigen::Vector2d(k, tau)) - k * tau * s / (tau * s + 1.0)),
       0, 1e-12);
+  EXPECT_NEAR(std::abs(tf(ElementKind::first_order, Eigen::Vector2d(k, tau)) - k / (tau * s + 1.0)),
+              0, 1e-12);
   EXPECT_NEAR(std::abs(tf(ElementKind::notch, Eigen::Vector3d(w, zz, zp)) -
                        (s * s + 2 * zz * w * s + w * w) / (s * s + 2 * zp * w * s + w * w)),
               0, 1e-12);
@@ -50,6 +52,7 @@ TEST(ControllerElement, DerivativesMatchFiniteDifferences) {
   const std::vector<std::pair<ElementKind, Eigen::VectorXd>> cases = {
       {ElementKind::lead_lag, Eigen::Vector3d(1.7, 0.4, 0.09)},
       {ElementKind::washout, Eigen::Vector2d(-0.8, 1.3)},
+      {ElementKind::first_order, Eigen::Vector2d(2.1, 0.7)},
       {ElementKind::notch, Eigen::Vector3d(6.0, 0.02, 0.5)},
       {ElementKind::second_order, Eigen::Vector3d(1.1, 4.0, 0.3)}};
   for (const auto& [kind, t] : cases) {

@@ -69,7 +69,7 @@ TEST(ResultWriter, TextTableAlignsColumnsAndShowsUnits) {
   std::ostringstream s;
   write_result(s, locus_document(), OutputFormat::text);
   const std::string t = s.str();
-  EXPECT_NE(t.find("branches:\ngain   branch  freq_hz"), std::string::npos) << t;
+  EXPECT_NE(t.find("branches:\ngain  branch  freq_hz"), std::string::npos) << t;
   EXPECT_NE(t.find("[Hz]"), std::string::npos);
   EXPECT_NE(t.find("crossings:"), std::string::npos);
 }
