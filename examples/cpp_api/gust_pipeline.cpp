@@ -29,9 +29,9 @@ int main(int argc, char** argv) {
         std::printf("mode %8.4f Hz  damping %8.5f\n", m.frequency_hz, m.damping);
 
     // 3. RMS responses to von Karman turbulence of 1 m/s RMS, L = 762 m, entering through the
-    //    plant's gust-velocity disturbance. The plant also has gust_rate and gust_accel columns
-    //    (the fit's A1 and A2 gust terms); extract_gust_plant does not yet fold them into the
-    //    shaping filter, so they are left out here as in `ase-gust --gust-input gust`.
+    //    plant's gust-velocity disturbance. Its gust_rate and gust_accel columns (the fit's A1
+    //    and A2 gust terms) are part of the gust: extract_gust_plant folds them in
+    //    (docs/gust.md), as `ase-gust --gust-input gust` does.
     ase::gust::GustPlantOptions gust_options;
     gust_options.gust_input = "gust";
     const ase::gust::GustPlant gp = ase::gust::extract_gust_plant(plant, gust_options);

@@ -28,11 +28,12 @@ grep -q "velocity" "$OUT/no_v.err" || { echo "FAIL: no velocity message"; exit 1
 /usr/bin/python3 "$HERE/plot_study.py" "$OUT/study.csv" "$OUT/gust_study.png"
 /usr/bin/python3 - "$OUT/discrete.json" <<'PY'
 import json, sys
-d = json.load(open(sys.argv[1]))
-for p in d["peaks"]:
-    assert 9 <= p["critical_H"] <= 107, p
+d = json.load(open(sys.argv[1]))["tables"]
+peaks = d["peaks"]["rows"]
+for p in peaks:
+    assert 9 <= p["critical_H_m"] <= 107, p
     assert abs(p["peak"]) > 0, p
-assert len(d["cases"]) == 12
-print("discrete gust: critical H", {p["name"]: p["critical_H"] for p in d["peaks"]})
+assert len(d["cases"]["rows"]) == 12 * len(peaks)  # one row per output and gradient length
+print("discrete gust: critical H", {p["output"]: p["critical_H_m"] for p in peaks})
 PY
 echo "OK: $OUT/study.csv, $OUT/gust_study.png"

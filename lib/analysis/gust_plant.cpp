@@ -18,14 +18,102 @@ std::string names_of(const SignalList& list) {
   return s.empty() ? "(none)" : s;
 }
 
+bool any_nonzero(const Vector& v) { return v.size() > 0 && v.cwiseAbs().maxCoeff() > 0; }
+
+// x' = A x + g w + g1 w' + g2 w'', y = C x + d w + d1 w' + d2 w''. With
+// z = x - (g1 + A g2) w - g2 w' the plant is z' = A z + (g + A g1 + A^2 g2) w,
+// y = C z + (d + C g1 + C A g2) w + (d1 + C g2) w' + d2 w'': exact when no output keeps a
+// feed-through of w' or w'' (d1 + C g2 = 0, d2 = 0). Otherwise those outputs would contain w'
+// or w'' itself, which has no finite variance in Dryden or von Karman turbulence: the gust then
+// enters through m first-order roll-offs 1/(1 + s/wr) (m = 2 with an acceleration column, else
+// 1; the roll-off of control/gust_shaping.hpp), whose states give w_r, w_r', w_r'' without
+// derivatives of w.
+// `white`: the plant's outputs (all, selected or not, so that the RMS of an output does not
+// depend on the others selected) that keep a feed-through of w' or w''.
+void resolve_gust_derivatives(GustPlant& p, const Vector& g1, const Vector& g2, const Vector& d1,
+                              const Vector& d2, double rolloff, const std::string& white) {
+  if (p.gust_derivatives.empty()) return;
+  const Vector Ag2 = p.A * g2;
+  if (white.empty()) {
+    p.d += p.C * (g1 + Ag2);
+    p.g += p.A * (g1 + Ag2);
+    return;
+  }
+  const int m = any_nonzero(g2) || any_nonzero(d2) ? 2 : 1;
+  double wr = rolloff;
+  if (wr <= 0) {
+    const double lam =
+        p.num_states() > 0 ? eigen_decomposition(p.A, false).values.cwiseAbs().maxCoeff() : 0.0;
+    wr = 10 * std::max(lam, 1.0);
+  }
+  // Roll-off states r (m), driven by w: r' = Ar r + br w; w_r^(k) = ck r + ek w.
+  Matrix Ar = Matrix::Zero(m, m), c0(1, m), c1(1, m), c2 = Matrix::Zero(1, m);
+  Vector br = Vector::Zero(m);
+  double e1 = 0, e2 = 0;
+  if (m == 1) {
+    Ar(0, 0) = -wr;
+    br(0) = wr;
+    c0 << 1;
+    c1 << -wr;
+    e1 = wr;
+  } else {
+    Ar << -wr, 0, wr, -wr;
+    br(0) = wr;
+    c0 << 0, 1;
+    c1 << wr, -wr;
+    c2 << -2 * wr * wr, wr * wr;
+    e2 = wr * wr;
+  }
+  const int n = p.num_states(), ny = p.num_outputs();
+  Matrix A = Matrix::Zero(n + m, n + m), C(ny, n + m);
+  A.topLeftCorner(n, n) = p.A;
+  A.topRightCorner(n, m) = p.g * c0 + g1 * c1 + g2 * c2;
+  A.bottomRightCorner(m, m) = Ar;
+  Vector g(n + m);
+  g.head(n) = g1 * e1 + g2 * e2;
+  g.tail(m) = br;
+  C.leftCols(n) = p.C;
+  C.rightCols(m) = p.d * c0 + d1 * c1 + d2 * c2;
+  p.d = d1 * e1 + d2 * e2;
+  p.A = A;
+  p.g = g;
+  p.C = C;
+  for (int k = 0; k < m; ++k) p.state_names.push_back("gust_rolloff.x" + std::to_string(k + 1));
+  p.rolloff = wr;
+  std::ostringstream os;
+  os << "outputs " << white << " of the plant feed through the gust "
+     << (m == 2 ? "acceleration" : "rate") << " of '" << p.gust_input
+     << "' (no finite RMS in Dryden or von Karman turbulence): the gust enters through "
+     << (m == 2 ? "two roll-offs, 1/(1 + s/wr)^2" : "a roll-off 1/(1 + s/wr)") << ", wr = " << wr
+     << " rad/s";
+  p.warnings.push_back(os.str());
+}
+
 }  // namespace
 
 GustPlant extract_gust_plant(const StateSpace& sys, const GustPlantOptions& options) {
   GustPlant p;
-  // The gust column: a disturbance first, else a control input of that name.
-  Vector g_full, d_full;
+  // The gust column: a disturbance first, else a control input of that name. Its derivatives
+  // `<name>_rate` and `<name>_accel` (aeroelastic plants, docs/aeroelastic.md) are looked up in
+  // the same list.
+  const SignalList* list = nullptr;
+  int column = -1;
+  bool from_disturbances = true;
   if (options.gust_input.empty()) {
-    if (sys.num_disturbances() != 1)
+    // The only disturbance, or the only one whose derivatives are the others.
+    std::vector<int> bases;
+    for (int k = 0; k < sys.num_disturbances(); ++k) {
+      const std::string& n = sys.disturbances()[static_cast<std::size_t>(k)].name;
+      bool derivative = false;
+      for (const char* suffix : {"_rate", "_accel"}) {
+        const std::string sx = suffix;
+        if (n.size() > sx.size() && n.compare(n.size() - sx.size(), sx.size(), sx) == 0 &&
+            find_signal(sys.disturbances(), n.substr(0, n.size() - sx.size())) >= 0)
+          derivative = true;
+      }
+      if (!derivative) bases.push_back(k);
+    }
+    if (bases.size() != 1)
       throw InputError(
           sys.num_disturbances() == 0
               ? "the model has no disturbance input: name a control input to treat as the gust "
@@ -34,22 +122,34 @@ GustPlant extract_gust_plant(const StateSpace& sys, const GustPlantOptions& opti
               : "the model has " + std::to_string(sys.num_disturbances()) +
                     " disturbance inputs; choose one with --gust-input (disturbances: " +
                     names_of(sys.disturbances()) + ")");
-    g_full = sys.G().col(0);
-    d_full = sys.H().col(0);
-    p.gust_input = sys.disturbances()[0].name;
+    list = &sys.disturbances();
+    column = bases.front();
   } else if (int k = find_signal(sys.disturbances(), options.gust_input); k >= 0) {
-    g_full = sys.G().col(k);
-    d_full = sys.H().col(k);
-    p.gust_input = options.gust_input;
+    list = &sys.disturbances();
+    column = k;
   } else if (int j = find_signal(sys.inputs(), options.gust_input); j >= 0) {
-    g_full = sys.B().col(j);
-    d_full = sys.D().col(j);
-    p.gust_input = options.gust_input;
+    list = &sys.inputs();
+    column = j;
+    from_disturbances = false;
   } else {
     SignalList all = sys.disturbances();
     all.insert(all.end(), sys.inputs().begin(), sys.inputs().end());
     require_signal(all, options.gust_input, "gust input (disturbance or control input)");
   }
+  const Matrix& Bfull = from_disturbances ? sys.G() : sys.B();
+  const Matrix& Dfull = from_disturbances ? sys.H() : sys.D();
+  p.gust_input = (*list)[static_cast<std::size_t>(column)].name;
+  const Vector g_full = Bfull.col(column), d_full = Dfull.col(column);
+  const int rate_col = find_signal(*list, p.gust_input + "_rate");
+  const int accel_col = find_signal(*list, p.gust_input + "_accel");
+  if (rate_col >= 0) p.gust_derivatives.push_back((*list)[static_cast<std::size_t>(rate_col)].name);
+  if (accel_col >= 0)
+    p.gust_derivatives.push_back((*list)[static_cast<std::size_t>(accel_col)].name);
+  const Vector zero = Vector::Zero(sys.num_states()), zero_y = Vector::Zero(sys.num_outputs());
+  const Vector g1_full = rate_col >= 0 ? Vector(Bfull.col(rate_col)) : zero;
+  const Vector g2_full = accel_col >= 0 ? Vector(Bfull.col(accel_col)) : zero;
+  const Vector d1_full = rate_col >= 0 ? Vector(Dfull.col(rate_col)) : zero_y;
+  const Vector d2_full = accel_col >= 0 ? Vector(Dfull.col(accel_col)) : zero_y;
 
   const std::vector<int> outs = select_signals(sys.outputs(), options.outputs, "output");
   if (outs.empty()) throw InputError("--outputs '" + options.outputs + "' selects no output");
@@ -64,8 +164,11 @@ GustPlant extract_gust_plant(const StateSpace& sys, const GustPlantOptions& opti
   p.g.resize(n);
   p.C.resize(ny, n);
   p.d.resize(ny);
+  Vector g1(n), g2(n), d1(ny), d2(ny);
   for (int a = 0; a < n; ++a) {
     p.g(a) = g_full(keep[static_cast<std::size_t>(a)]);
+    g1(a) = g1_full(keep[static_cast<std::size_t>(a)]);
+    g2(a) = g2_full(keep[static_cast<std::size_t>(a)]);
     p.state_names.push_back(
         sys.states()[static_cast<std::size_t>(keep[static_cast<std::size_t>(a)])].name);
     for (int b = 0; b < n; ++b)
@@ -74,10 +177,26 @@ GustPlant extract_gust_plant(const StateSpace& sys, const GustPlantOptions& opti
   for (int r = 0; r < ny; ++r) {
     const int o = outs[static_cast<std::size_t>(r)];
     p.d(r) = d_full(o);
+    d1(r) = d1_full(o);
+    d2(r) = d2_full(o);
     p.output_names.push_back(sys.outputs()[static_cast<std::size_t>(o)].name);
     p.output_units.push_back(sys.outputs()[static_cast<std::size_t>(o)].unit);
     for (int b = 0; b < n; ++b) p.C(r, b) = sys.C()(o, keep[static_cast<std::size_t>(b)]);
   }
+  std::string white;
+  if (!p.gust_derivatives.empty())
+    for (int o = 0; o < sys.num_outputs(); ++o) {
+      double residual = d1_full(o), scale = 1.0;
+      for (int b = 0; b < n; ++b) {
+        const double c = sys.C()(o, keep[static_cast<std::size_t>(b)]);
+        residual += c * g2(b);
+        scale += std::abs(c) * (1.0 + std::abs(g2(b)));
+      }
+      if (std::abs(residual) > 1e-12 * scale || d2_full(o) != 0.0)
+        white +=
+            (white.empty() ? "'" : ", '") + sys.outputs()[static_cast<std::size_t>(o)].name + "'";
+    }
+  resolve_gust_derivatives(p, g1, g2, d1, d2, options.rolloff, white);
   // A removed state that still drives a kept one changes the dynamics: say so.
   for (int i : drop) {
     double coupling = 0;
@@ -106,6 +225,19 @@ void require_stable_eigenvalues(const ComplexVector& eigenvalues, double margin)
     if (l.real() >= -margin - 1e-12 * (1.0 + std::abs(l)) && l.imag() >= 0) bad.push_back(l);
   }
   if (bad.empty()) return;
+  double largest = 0;
+  for (Eigen::Index i = 0; i < eigenvalues.size(); ++i)
+    largest = std::max(largest, std::abs(eigenvalues(i)));
+  const double origin = 1e-8 * (1.0 + largest);
+  int rigid = 0, oscillatory = 0, real = 0;
+  for (const auto& l : bad) {
+    if (std::abs(l) <= origin)
+      ++rigid;
+    else if (l.imag() > origin)
+      ++oscillatory;
+    else
+      ++real;
+  }
   std::ostringstream os;
   os << "the plant is not asymptotically stable, so the gust response has no stationary RMS: "
      << bad.size() << " eigenvalue(s) with Re >= " << (margin == 0.0 ? 0.0 : -margin) << ":";
@@ -114,7 +246,18 @@ void require_stable_eigenvalues(const ComplexVector& eigenvalues, double margin)
        << std::abs(bad[k].imag()) << "j (" << natural_frequency_hz(bad[k]) << " Hz)";
   }
   if (bad.size() > 8) os << ", ...";
-  os << ". Remove rigid-body states with --exclude-states, or stabilize the plant";
+  if (oscillatory + real > 0) {
+    os << ". The plant is unstable at this condition ("
+       << (oscillatory > 0 && real > 0 ? "flutter and divergence"
+           : oscillatory > 0           ? "flutter"
+                                       : "divergence")
+       << " at this operating point): the RMS response is undefined; study a stable condition "
+          "(lower airspeed or dynamic pressure) or close a stabilizing loop";
+    if (rigid > 0) os << "; the " << rigid << " eigenvalue(s) at the origin are rigid-body modes";
+  } else {
+    os << ". These are rigid-body modes (eigenvalues at the origin): remove their states with "
+          "--exclude-states, or stabilize the plant";
+  }
   throw InputError(os.str());
 }
 

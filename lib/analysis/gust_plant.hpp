@@ -20,6 +20,10 @@ struct GustPlantOptions {
   /// States to remove (names or globs), e.g. rigid-body plunge and pitch angle. Their rows
   /// and columns of A, rows of g and columns of C are dropped. Empty removes none.
   std::string exclude_states;
+  /// Roll-off frequency wr (rad/s) of the gust when an output feeds through the gust's rate or
+  /// acceleration (extract_gust_plant()); 0: 10 x max(1, largest |eigenvalue| of A), the
+  /// default of control/gust_shaping.hpp.
+  double rolloff = 0.0;
   /// Refuse plants with an eigenvalue with Re >= -stability_margin (1/s).
   double stability_margin = 0.0;
 };
@@ -30,19 +34,41 @@ struct GustPlant {
   Matrix C;  ///< ny x n
   Vector d;  ///< ny: feed-through of the gust velocity
   std::vector<std::string> output_names, output_units, state_names;
-  std::string gust_input;             ///< name of the input used as gust velocity
+  std::string gust_input;  ///< name of the input used as gust velocity
+  /// The gust velocity's rate and acceleration inputs folded into g and d (`<gust>_rate`,
+  /// `<gust>_accel`, see extract_gust_plant()); empty when the plant has none.
+  std::vector<std::string> gust_derivatives;
+  /// Roll-off frequency (rad/s) of the gust states `gust_rolloff.x1..` appended to A; 0 when the
+  /// derivatives folded exactly (or there are none).
+  double rolloff = 0.0;
   std::vector<std::string> warnings;  ///< e.g. a removed state that still drives kept states
   int num_outputs() const { return static_cast<int>(C.rows()); }
   int num_states() const { return static_cast<int>(A.rows()); }
 };
 
 /// Cuts the gust plant out of `sys` without checking stability.
+/// Gust derivatives: when the list holding the gust input (disturbances, else control inputs)
+/// also has `<gust>_rate` and/or `<gust>_accel` (aeroelastic plants: w_g' and w_g''), those
+/// columns are part of the gust, not dropped. With z = x - (g1 + A g2) w - g2 w' the plant
+/// x' = A x + g w + g1 w' + g2 w'' becomes z' = A z + (g + A g1 + A^2 g2) w, and an output
+/// y = C x + d w gets d + C (g1 + A g2): exact (same transfer function from w to y) when no
+/// output of the plant, selected or not, keeps a feed-through of w' or w'' (d1 + C g2 = 0 and
+/// d2 = 0: displacements, loads by modal displacement). An output that does (a modal velocity or acceleration, a load
+/// by force summation) would contain w' or w'' itself, which has no finite variance in Dryden
+/// or von Karman turbulence; the gust then enters through one (rate only) or two (acceleration)
+/// first-order roll-offs 1/(1 + s/wr), states `gust_rolloff.x1..` appended, as in
+/// control/gust_shaping.hpp, and a warning says so. With no gust input named, the only
+/// disturbance that is not the rate or acceleration of another is taken.
+/// Cost: O(n^2 ny); with the roll-off and options.rolloff = 0, one eigenvalue computation.
 /// @throws SignalError for unknown names (with close matches); InputError when the gust input
 /// is ambiguous or missing (lists the candidates) or nothing is selected.
 GustPlant extract_gust_plant(const StateSpace& sys, const GustPlantOptions& options);
 
 /// Throws InputError when A has an eigenvalue with Re >= -margin; the message names the
-/// eigenvalues (rad/s and Hz) and suggests excluding rigid-body states.
+/// eigenvalues (rad/s and Hz). Eigenvalues at the origin (|lambda| <= 1e-8 (1 + max |lambda|):
+/// rigid-body modes) suggest --exclude-states; others say the plant is unstable at this
+/// condition (flutter for a complex pair, divergence for a real eigenvalue) and that the RMS
+/// is undefined there.
 void require_stable(const GustPlant& plant, double margin = 0.0);
 /// The same check on eigenvalues already computed.
 void require_stable_eigenvalues(const ComplexVector& eigenvalues, double margin = 0.0);

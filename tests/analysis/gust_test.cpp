@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <complex>
 #include <numbers>
 
 #include "asekit/analysis/gust_study.hpp"
@@ -65,6 +66,95 @@ TEST(GustPlant, SelectsGustInputAndExcludesStates) {
   o.gust_input = "wg";
   o.outputs = "nothing";
   EXPECT_THROW(extract_gust_plant(s, o), SignalError);
+}
+
+// A damped mode q'' = -k q - c q' + b0 w + b1 w' + b2 w'' with the gust velocity and its rate
+// and acceleration as disturbances `wg`, `wg_rate`, `wg_accel` (the aeroelastic plant's columns).
+StateSpace mode_with_gust_derivatives(bool velocity_output) {
+  const double k = 9.0, c = 0.6;
+  Matrix A(2, 2), B = Matrix::Zero(2, 0), G(2, 3), C(1, 2), D = Matrix::Zero(1, 0),
+                  H = Matrix::Zero(1, 3);
+  A << 0, 1, -k, -c;
+  G << 0, 0, 0, 2.0, 0.7, 0.05;
+  C << (velocity_output ? 0 : 1), (velocity_output ? 1 : 0);
+  SignalList x(2), w(3), y(1);
+  x[0].name = "q";
+  x[1].name = "qdot";
+  w[0].name = "wg";
+  w[1].name = "wg_rate";
+  w[2].name = "wg_accel";
+  y[0].name = velocity_output ? "qdot_out" : "q_out";
+  return StateSpace(A, B, G, C, D, H, x, {}, w, y);
+}
+
+TEST(GustPlant, FoldsGustRateAndAccelerationColumns) {
+  // Before: --gust-input wg dropped wg_rate and wg_accel (their share of the response was lost),
+  // and no gust input named was "3 disturbance inputs".
+  const StateSpace s = mode_with_gust_derivatives(false);
+  for (const std::string name : {"", "wg"}) {
+    GustPlantOptions o;
+    o.gust_input = name;
+    const GustPlant p = extract_gust_plant(s, o);
+    EXPECT_EQ(p.gust_input, "wg");
+    EXPECT_EQ(p.gust_derivatives, (std::vector<std::string>{"wg_rate", "wg_accel"}));
+    EXPECT_EQ(p.rolloff, 0.0);  // exact fold, no roll-off
+    EXPECT_EQ(p.num_states(), 2);
+    // Same transfer function from w to y as the full plant, (b0 + b1 s + b2 s^2)/(s^2 + c s + k).
+    for (double omega : {0.1, 1.0, 3.0, 10.0, 100.0}) {
+      const std::complex<double> jw(0.0, omega);
+      const std::complex<double> want =
+          (2.0 + 0.7 * jw + 0.05 * jw * jw) / (jw * jw + 0.6 * jw + 9.0);
+      const Eigen::MatrixXcd resolvent =
+          (jw * Eigen::MatrixXcd::Identity(2, 2) - p.A.cast<std::complex<double>>()).inverse();
+      const std::complex<double> got =
+          (p.C.cast<std::complex<double>>() * resolvent * p.g.cast<std::complex<double>>())(0) +
+          p.d(0);
+      EXPECT_NEAR(std::abs(got - want), 0.0, 1e-12 * std::abs(want)) << omega;
+    }
+  }
+  // The velocity output feeds through w' (b2 w'' integrated once), which has no finite variance
+  // in turbulence: the gust enters through two roll-offs 1/(1 + s/wr) (control/gust_shaping.hpp).
+  GustPlantOptions o;
+  o.rolloff = 40.0;
+  const GustPlant v = extract_gust_plant(mode_with_gust_derivatives(true), o);
+  EXPECT_EQ(v.rolloff, 40.0);
+  EXPECT_EQ(v.num_states(), 4);
+  ASSERT_EQ(v.warnings.size(), 1u);
+  EXPECT_NE(v.warnings[0].find("'qdot_out'"), std::string::npos) << v.warnings[0];
+  for (double omega : {0.1, 1.0, 3.0, 10.0, 100.0}) {
+    const std::complex<double> jw(0.0, omega);
+    const std::complex<double> roll = 40.0 / (jw + 40.0);
+    const std::complex<double> want =
+        jw * (2.0 + 0.7 * jw + 0.05 * jw * jw) / (jw * jw + 0.6 * jw + 9.0) * roll * roll;
+    const Eigen::MatrixXcd resolvent =
+        (jw * Eigen::MatrixXcd::Identity(4, 4) - v.A.cast<std::complex<double>>()).inverse();
+    const std::complex<double> got =
+        (v.C.cast<std::complex<double>>() * resolvent * v.g.cast<std::complex<double>>())(0) +
+        v.d(0);
+    EXPECT_NEAR(std::abs(got - want), 0.0, 1e-12 * std::abs(want)) << omega;
+  }
+}
+
+TEST(GustPlant, UnstableModeIsNotCalledRigidBody) {
+  // Before: every unstable plant was told to use --exclude-states, also a fluttering one.
+  ComplexVector flutter(2), divergence(1), rigid(1);
+  flutter << std::complex<double>(0.02, 12.0), std::complex<double>(0.02, -12.0);
+  divergence << std::complex<double>(0.3, 0.0);
+  rigid << std::complex<double>(1e-17, 0.0);
+  auto message = [](const ComplexVector& e) {
+    try {
+      require_stable_eigenvalues(e);
+    } catch (const InputError& err) {
+      return std::string(err.what());
+    }
+    return std::string();
+  };
+  const std::string f = message(flutter), d = message(divergence), r = message(rigid);
+  EXPECT_NE(f.find("unstable at this condition (flutter"), std::string::npos) << f;
+  EXPECT_NE(f.find("RMS response is undefined"), std::string::npos) << f;
+  EXPECT_EQ(f.find("--exclude-states"), std::string::npos) << f;
+  EXPECT_NE(d.find("(divergence"), std::string::npos) << d;
+  EXPECT_NE(r.find("--exclude-states"), std::string::npos) << r;
 }
 
 TEST(GustSpectrum, ShapesAndFilters) {

@@ -112,9 +112,9 @@ TEST(FlightConditionTools, GustAtModelFileIsTheLinearizedPlant) {
       run_tool("ase-gust", typical_section() + " --at velocity=80,altitude=2000" + common);
   ASSERT_EQ(from_model.exit_code, 0) << from_model.err;
   const auto a = nlohmann::json::parse(from_file.out), b = nlohmann::json::parse(from_model.out);
-  ASSERT_GT(a.at("outputs").size(), 0u);
-  EXPECT_EQ(a.at("outputs"), b.at("outputs"));
-  EXPECT_EQ(a.at("covariance"), b.at("covariance"));
+  const auto& rows = a.at("tables").at("rms").at("rows");
+  ASSERT_GT(rows.size(), 0u);
+  EXPECT_EQ(rows, b.at("tables").at("rms").at("rows"));
   // --at on a plain state-space file is an error, not ignored.
   const auto bad = run_tool("ase-gust", plant.string() + " --at V=90" + common);
   EXPECT_EQ(bad.exit_code, 2);
