@@ -126,7 +126,7 @@ int main(int argc, char** argv) {
     }
     if (!out.quiet)
       for (const auto& [key, value] : doc.metadata)
-        if (key == "note") std::cerr << "ase-gust: note: " << value << "\n";
+        if (key.starts_with("note")) std::cerr << "ase-gust: note: " << value << "\n";
     if (!psd_file.empty()) write_table(doc, "psd", psd_file);
     if (!covariance_file.empty()) write_table(doc, "covariance", covariance_file);
     if (!histories_file.empty()) write_table(doc, "histories", histories_file);

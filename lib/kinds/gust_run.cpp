@@ -86,8 +86,20 @@ GustPlant cut_plant(const StateSpace& sys, const GustRunSpec& s) {
   return extract_gust_plant(sys, s.plant_options);
 }
 
+// Metadata keys are unique (a JSON object): note, note_2, note_3, ...; repeated texts once.
 void add_notes(ResultDocument& doc, const std::vector<std::string>& notes) {
-  for (const auto& n : notes) doc.metadata.emplace_back("note", n);
+  std::vector<std::string> seen;
+  for (const auto& n : notes) {
+    if (std::find(seen.begin(), seen.end(), n) != seen.end()) continue;
+    seen.push_back(n);
+    doc.metadata.emplace_back(seen.size() == 1 ? "note" : "note_" + std::to_string(seen.size()), n);
+  }
+}
+
+std::string joined(const std::vector<std::string>& names) {
+  std::string s;
+  for (const auto& n : names) s += (s.empty() ? "" : ", ") + n;
+  return s;
 }
 
 std::vector<double> parse_gradients(const std::string& list) {
@@ -125,7 +137,8 @@ ResultDocument continuous(const GustRunSpec& s, const StateSpace& sys, const Gus
                   {"filter", r.filter->description},
                   {"filter_variance_ratio", text(r.filter->variance_ratio)}};
   if (!s.at.empty()) doc.metadata.emplace_back("at", s.at);
-  for (const auto& d : plant.gust_derivatives) doc.metadata.emplace_back("gust_derivative", d);
+  if (!plant.gust_derivatives.empty())
+    doc.metadata.emplace_back("gust_derivatives", joined(plant.gust_derivatives));
   if (plant.rolloff > 0) doc.metadata.emplace_back("gust_rolloff", text(plant.rolloff));
   if (r.lyapunov) doc.metadata.emplace_back("lyapunov_residual", text(r.lyapunov->error_estimate));
   if (r.frequency) {
@@ -198,7 +211,8 @@ ResultDocument discrete(const GustRunSpec& s, const StateSpace& sys, const GustP
                   {"density_ratio", text(o.density_ratio)},
                   {"h_ref", text(o.h_ref)},
                   {"gust_input", plant.gust_input}};
-  for (const auto& d : plant.gust_derivatives) doc.metadata.emplace_back("gust_derivative", d);
+  if (!plant.gust_derivatives.empty())
+    doc.metadata.emplace_back("gust_derivatives", joined(plant.gust_derivatives));
   if (plant.rolloff > 0) doc.metadata.emplace_back("gust_rolloff", text(plant.rolloff));
   ResultTable cases("cases", {{"output", ""},
                               {"unit", ""},

@@ -19,9 +19,10 @@
 ///   the continuous columns, then error (one row per case and output; a failed case has one row
 ///   with its message).
 /// An infinite value (n0 or rate_rms of an output with a white rate) is the text `inf`.
-/// Metadata: the inputs (model, spectrum, velocity, gust input, ...) and `note` entries: a
-/// turbulence speed that differs from the plant's operating-point airspeed V, states removed
-/// that still drive kept ones, failed study cases. A tool prints the notes on stderr.
+/// Metadata: the inputs (model, spectrum, velocity, gust input, ...) and notes (keys note,
+/// note_2, ...): a turbulence speed that differs from the plant's operating-point airspeed V,
+/// a gust roll-off, states removed that still drive kept ones, failed study cases. A tool
+/// prints the notes on stderr.
 
 #include <filesystem>
 #include <functional>

@@ -32,11 +32,11 @@ TEST(GustTool, JsonHasPerOutputStatistics) {
   }
   // --covariance: covariance rows then correlation rows, one column per output.
   const std::string text = read_text(cov);
-  EXPECT_EQ(text.substr(0, text.find('\n')), "kind,output,disp1,disp2,vel2");
+  EXPECT_EQ(text.substr(0, text.find('\n')), "kind,output,disp1,vel2,acc2");
   int lines = 0;
   for (char c : text) lines += c == '\n';
   EXPECT_EQ(lines, 1 + 2 * 3);
-  EXPECT_NE(text.find("\ncorrelation,disp2,"), std::string::npos) << text;
+  EXPECT_NE(text.find("\ncorrelation,vel2,"), std::string::npos) << text;
 }
 
 TEST(GustTool, CsvColumnsAndDiscreteGusts) {
@@ -145,7 +145,7 @@ TEST(GustTool, GustRateColumnIsPartOfTheGust) {
     const auto b = run_tool("ase-gust", folded + opts);
     ASSERT_EQ(b.exit_code, 0) << b.err;
     EXPECT_NEAR(rms_of(a.out), rms_of(b.out), 1e-12 * rms_of(b.out)) << input;
-    EXPECT_EQ(nlohmann::json::parse(a.out)["metadata"]["gust_derivative"], "wg_rate");
+    EXPECT_EQ(nlohmann::json::parse(a.out)["metadata"]["gust_derivatives"], "wg_rate");
   }
 }
 
@@ -176,7 +176,7 @@ TEST(GustTool, StudyLinearizesModelFilesAtItsOperatingPoints) {
   {
     std::ofstream f(dir / "points.yaml");
     f << "plants: [" << model << "]\nat: [\"V=60\", \"V=80,altitude=2000\"]\n"
-      << "spectrum: dryden\nscale_length: 50\ngust_input: gust\noutputs: trailing_edge\n";
+      << "spectrum: dryden\nscale_length: 50\ngust_input: gust\noutputs: trailing_edge_disp\n";
   }
   auto r =
       run_tool("ase-gust", "--study '" + (dir / "points.yaml").string() + "' --format json -q");
@@ -188,7 +188,7 @@ TEST(GustTool, StudyLinearizesModelFilesAtItsOperatingPoints) {
   // Each row is the single run at that operating point.
   const std::string single =
       " --spectrum dryden --scale-length 50 --gust-input gust "
-      "--outputs trailing_edge --format json -q --at ";
+      "--outputs trailing_edge_disp --format json -q --at ";
   for (std::size_t k = 0; k < 2; ++k) {
     const auto one =
         run_tool("ase-gust", "'" + model + "'" + single + rows[k]["at"].get<std::string>());
