@@ -37,7 +37,9 @@ int main(int argc, char** argv) {
       "parallel, one tidy table 'cases' (case,plant,at,spectrum,scale_length,sigma,velocity, the "
       "'rms' columns, error).\n"
       "Gust rate and acceleration inputs of the plant (<gust>_rate, <gust>_accel) are part of "
-      "the gust. A turbulence speed other than the plant's V, removed states that still drive "
+      "the gust (folded in exactly, or through --rolloff). An unstable plant (flutter or "
+      "divergence) has no RMS: an error naming its eigenvalues. A turbulence speed other than the "
+      "plant's V, removed states that still drive "
       "kept ones and failed study cases are notes on stderr (and in the metadata).\n"};
   app.name("ase-gust");
   tool::setup_app(app,

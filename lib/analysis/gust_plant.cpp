@@ -251,7 +251,7 @@ void require_stable_eigenvalues(const ComplexVector& eigenvalues, double margin)
        << (oscillatory > 0 && real > 0 ? "flutter and divergence"
            : oscillatory > 0           ? "flutter"
                                        : "divergence")
-       << " at this operating point): the RMS response is undefined; study a stable condition "
+       << "): the RMS response is undefined; study a stable condition "
           "(lower airspeed or dynamic pressure) or close a stabilizing loop";
     if (rigid > 0) os << "; the " << rigid << " eigenvalue(s) at the origin are rigid-body modes";
   } else {

@@ -175,15 +175,20 @@ TEST(GustTool, StudyLinearizesModelFilesAtItsOperatingPoints) {
   const std::string model = (source_dir() / "models/typical_section/aeroelastic.yaml").string();
   {
     std::ofstream f(dir / "points.yaml");
-    f << "plants: [" << model << "]\nat: [\"V=60\", \"V=80,altitude=2000\"]\n"
+    f << "plants: [" << model << "]\nat: [\"V=60\", \"V=80,altitude=2000\", \"V=120\"]\n"
       << "spectrum: dryden\nscale_length: 50\ngust_input: gust\noutputs: trailing_edge_disp\n";
   }
   auto r =
       run_tool("ase-gust", "--study '" + (dir / "points.yaml").string() + "' --format json -q");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto rows = nlohmann::json::parse(r.out)["tables"]["cases"]["rows"];
-  ASSERT_EQ(rows.size(), 2u);
+  ASSERT_EQ(rows.size(), 3u);
   EXPECT_EQ(rows[1]["at"], "V=80,altitude=2000");
+  // Above the flutter speed the row says so (formerly: "Remove rigid-body states with
+  // --exclude-states").
+  const std::string error = rows[2]["error"].get<std::string>();
+  EXPECT_NE(error.find("unstable at this condition (flutter"), std::string::npos) << error;
+  EXPECT_EQ(error.find("--exclude-states"), std::string::npos) << error;
   EXPECT_EQ(rows[1]["velocity"], 80.0);  // the turbulence speed is the operating point's V
   // Each row is the single run at that operating point.
   const std::string single =
