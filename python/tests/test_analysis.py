@@ -128,14 +128,13 @@ def test_gust_rms_identical_to_ase_gust(two_dof):
                              "--spectrum", spectrum, "--outputs", "disp1,acc2")
         r = asekit.gust_rms(two_dof, velocity=100.0, scale_length=50.0, spectrum=spectrum,
                             outputs="disp1,acc2")
-        assert [o["name"] for o in tool["outputs"]] == r.output_names
+        rows = tool["tables"]["rms"]["rows"]  # the common result document (docs/tools.md)
+        assert [o["output"] for o in rows] == r.output_names
         for key, mine in (("rms", r.rms), ("abar", r.abar), ("rms_lyapunov", r.rms_lyapunov),
                           ("rms_frequency", r.rms_frequency)):
-            assert [o[key] for o in tool["outputs"]] == list(mine), key
-        assert [o["n0"] for o in tool["outputs"]] == [x if np.isfinite(x) else None
-                                                      for x in r.n0]
-        assert tool["covariance"] == r.covariance.tolist()
-        assert tool["methods"]["frequency"]["evaluations"] == r.frequency["evaluations"]
+            assert [o[key] for o in rows] == list(mine), key
+        assert [o["n0"] for o in rows] == [x if np.isfinite(x) else "inf" for x in r.n0]
+        assert int(tool["metadata"]["frequency_evaluations"]) == r.frequency["evaluations"]
 
 
 def test_gust_velocity_defaults_to_the_operating_point(two_dof):
