@@ -53,11 +53,11 @@ struct GustPlant {
 /// x' = A x + g w + g1 w' + g2 w'' becomes z' = A z + (g + A g1 + A^2 g2) w, and an output
 /// y = C x + d w gets d + C (g1 + A g2): exact (same transfer function from w to y) when no
 /// output of the plant, selected or not, keeps a feed-through of w' or w'' (d1 + C g2 = 0 and
-/// d2 = 0: displacements, loads by modal displacement). An output that does (a modal velocity or acceleration, a load
-/// by force summation) would contain w' or w'' itself, which has no finite variance in Dryden
-/// or von Karman turbulence; the gust then enters through one (rate only) or two (acceleration)
-/// first-order roll-offs 1/(1 + s/wr), states `gust_rolloff.x1..` appended, as in
-/// control/gust_shaping.hpp, and a warning says so. With no gust input named, the only
+/// d2 = 0: displacements, loads by modal displacement). An output that does (a modal velocity
+/// or acceleration, a load by force summation) would contain w' or w'' itself, which has no
+/// finite variance in Dryden or von Karman turbulence; the gust then enters through one (rate
+/// only) or two (acceleration) first-order roll-offs 1/(1 + s/wr), states `gust_rolloff.x1..`
+/// appended, as in control/gust_shaping.hpp, and a warning says so. With no gust input named, the only
 /// disturbance that is not the rate or acceleration of another is taken.
 /// Cost: O(n^2 ny); with the roll-off and options.rolloff = 0, one eigenvalue computation.
 /// @throws SignalError for unknown names (with close matches); InputError when the gust input
