@@ -57,8 +57,8 @@ struct GustPlant {
 /// or acceleration, a load by force summation) would contain w' or w'' itself, which has no
 /// finite variance in Dryden or von Karman turbulence; the gust then enters through one (rate
 /// only) or two (acceleration) first-order roll-offs 1/(1 + s/wr), states `gust_rolloff.x1..`
-/// appended, as in control/gust_shaping.hpp, and a warning says so. With no gust input named, the only
-/// disturbance that is not the rate or acceleration of another is taken.
+/// appended, as in control/gust_shaping.hpp, and a warning says so. With no gust input named,
+/// the only disturbance that is not the rate or acceleration of another is taken.
 /// Cost: O(n^2 ny); with the roll-off and options.rolloff = 0, one eigenvalue computation.
 /// @throws SignalError for unknown names (with close matches); InputError when the gust input
 /// is ambiguous or missing (lists the candidates) or nothing is selected.
