@@ -43,7 +43,8 @@ ase_domain(panel DEPS asekit_aero asekit_linalg asekit_io)
 ase_domain(aeroelastic DEPS asekit_aero asekit_panel asekit_structure asekit_analysis asekit_io)
 ase_domain(rotor DEPS asekit_linalg asekit_io asekit_structure asekit_periodic)
 ase_domain(reduce DEPS asekit_linalg asekit_analysis)
-ase_domain(control DEPS asekit_analysis PkgConfig::IPOPT PkgConfig::NLOPT)
+# The tuning specification (control/tuning_spec.hpp) reads tuning files with io/document.hpp.
+ase_domain(control DEPS asekit_analysis asekit_io PkgConfig::IPOPT PkgConfig::NLOPT)
 # The re-linearizable model kinds; the built-in ones (aeroelastic, rotor) without registration.
 ase_domain(kinds DEPS asekit_aeroelastic asekit_rotor)
 # Studies (docs/studies.md): case tables, ordered resumable tables, shards; MPI when found.

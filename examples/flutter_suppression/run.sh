@@ -39,7 +39,7 @@ fi
 
 echo "== 2. ase-tune"
 cp "$here/tune.yaml" "$out/tune.yaml"
-"$bin/ase-tune" "$out/tune.yaml" -o "$out/result.yaml" --quiet | tee "$out/report.txt"
+"$bin/ase-tune" "$out/tune.yaml" --parameters "$out/result.yaml" --quiet
 cat "$out/result.yaml"
 
 echo "== 3. ase-rlocus before (velocity sweep, open loop) and after (gain locus at 165 m/s)"

@@ -31,7 +31,7 @@ fi
 
 echo "== 2. ase-tune"
 cp "$here/tune.yaml" "$here/actuator.yaml" "$out/"
-"$bin/ase-tune" "$out/tune.yaml" -o "$out/result.yaml" --quiet | tee "$out/report.txt"
+"$bin/ase-tune" "$out/tune.yaml" --parameters "$out/result.yaml" --quiet -o "$out/report.json"
 cat "$out/result.yaml"
 
 echo "== 3. closed loops exported"
@@ -41,15 +41,16 @@ done
 
 echo "== 4. checks"
 /usr/bin/python3 - "$out" <<'PY'
-import re, sys
+import json, re, sys
 out = sys.argv[1]
-res, rep = open(out + "/result.yaml").read(), open(out + "/report.txt").read()
+res, rep = open(out + "/result.yaml").read(), json.load(open(out + "/report.json"))
+rms = {(r["stage"], r["plant"]): r["rms"] for r in rep["tables"]["signals"]["rows"]
+       if r["signal"] == "wing_root_md_bending"}
 assert "success: true" in res, res
 cons = [float(x) for x in re.findall(r'": ([-0-9.e]+)', res.split("constraints:")[1])]
 assert len(cons) == 6 and max(cons) <= 1e-6, cons
 for p in ["V100_h0", "V120_h0", "V125_h3000"]:
-    m = [float(re.search(r"%s plant %s: .*?rms wing_root_md_bending = ([-0-9.e]+)" % (w, p),
-                         rep).group(1)) for w in ("before", "after")]
+    m = [rms[(w, p)] for w in ("before", "after")]
     print("%s: wing-root bending moment RMS %.0f -> %.0f N m (%.0f %%)"
           % (p, m[0], m[1], 100 * (m[1] / m[0] - 1)))
     assert m[1] < 0.8 * m[0], (p, m)

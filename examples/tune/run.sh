@@ -9,19 +9,22 @@ HERE=$(cd "$(dirname "$0")" && pwd)
 mkdir -p "$OUT"
 sed "s|\.\./\.\./models|$HERE/../../models|; s|history: history.csv|history: $OUT/history.csv|" \
   "$HERE/tune.yaml" > "$OUT/tune.yaml"
-"$BIN/ase-tune" "$OUT/tune.yaml" -o "$OUT/result.yaml" --quiet > "$OUT/report.txt"
-cat "$OUT/report.txt"
+# The report tables (plants, signals, poles, parameters, constraints) as JSON; the tuned
+# parameters as YAML for pasting into a tuning file.
+"$BIN/ase-tune" "$OUT/tune.yaml" --parameters "$OUT/result.yaml" -o "$OUT/report.json" --quiet
+"$BIN/ase-tune" "$OUT/tune.yaml" --quiet
 /usr/bin/python3 - "$OUT" <<'PY'
-import re, sys
+import json, re, sys
 out = sys.argv[1]
-rep = open(out + "/report.txt").read()
+rep = json.load(open(out + "/report.json"))
 res = open(out + "/result.yaml").read()
-def field(label, key):
-    m = re.search(label + r" plant nominal: J = ([-0-9.e]+).*?min zeta in band = ([-0-9.e]+)", rep)
-    return float(m.group(1 if key == "J" else 2))
+def field(stage, key):
+    row = [r for r in rep["tables"]["plants"]["rows"] if r["stage"] == stage][0]
+    return row["cost" if key == "J" else "min_damping"]
 assert "success: true" in res, res
 assert field("before", "z") < 0.05 and field("after", "z") >= 0.15 - 1e-9, rep
 assert field("after", "J") < 0.7 * field("before", "J"), rep
+assert "nominal: damping" in rep["metadata"]["infeasible_at_start"], rep["metadata"]
 assert re.search(r"K: \[\[[-0-9.e]+, [-0-9.e]+\]\]", res), res
 rows = open(out + "/history.csv").read().splitlines()
 assert rows[0] == "iteration,evaluations,objective,max_constraint" and len(rows) > 3
@@ -34,7 +37,7 @@ echo "lqr reference OK"
 # Errors: an unknown signal name exits 2 and lists the known names; an unstable start offers LQR.
 sed "s/measured: \[disp1, vel2\]/measured: [disp1, velocity2]/" "$OUT/tune.yaml" > "$OUT/bad.yaml"
 set +e
-"$BIN/ase-tune" "$OUT/bad.yaml" -o "$OUT/bad_result.yaml" --quiet > /dev/null 2> "$OUT/bad.err"
+"$BIN/ase-tune" "$OUT/bad.yaml" --parameters "$OUT/bad_result.yaml" --quiet > /dev/null 2> "$OUT/bad.err"
 rc=$?
 set -e
 [ "$rc" = 2 ] && grep -q "velocity2" "$OUT/bad.err" && grep -q "vel2" "$OUT/bad.err"
@@ -63,16 +66,14 @@ set -e
 # An empty block (`constraints:` with nothing under it) is no block (it was an internal error).
 awk '/^constraints:/ {print; skip=1; next} skip && /^ / {next} {skip=0; print}' "$OUT/tune.yaml" \
   > "$OUT/empty_block.yaml"
-"$BIN/ase-tune" "$OUT/empty_block.yaml" --quiet -o "$OUT/empty_block_result.yaml" > /dev/null
+"$BIN/ase-tune" "$OUT/empty_block.yaml" --quiet --parameters "$OUT/empty_block_result.yaml" > /dev/null
 grep -q "success: true" "$OUT/empty_block_result.yaml"
 echo "error cases OK"
-# A constraint violated at the start is reported (the example's damping is 5 % < 15 % there).
-grep -q "note: constraint infeasible at the start: nominal: damping" "$OUT/report.txt"
 # Optimizer failure: status and best point written, exit 1, never silence.
 sed "s/solver: {method: ipopt, tolerance: 1e-10}/solver: {method: ipopt, tolerance: 1e-10, max_iterations: 1}/" \
   "$OUT/tune.yaml" > "$OUT/short.yaml"
 set +e
-"$BIN/ase-tune" "$OUT/short.yaml" -o "$OUT/short_result.yaml" --quiet > /dev/null 2> "$OUT/short.err"
+"$BIN/ase-tune" "$OUT/short.yaml" --parameters "$OUT/short_result.yaml" --quiet > /dev/null 2> "$OUT/short.err"
 rc=$?
 set -e
 [ "$rc" = 1 ] && grep -q "optimizer failed" "$OUT/short.err"
@@ -103,11 +104,12 @@ echo "more error cases OK"
 # A dynamic element (lead-lag on the velocity) tuned with the static gain: still >= 15 % damping.
 printf 'elements:\n  - {name: lead, kind: lead_lag, from: vel2, to: force2, parameters: {k: -0.5, T1: 0.5, T2: 0.1}, lower: {T2: 0.01}}\n' \
   | cat "$OUT/tune.yaml" - > "$OUT/dyn.yaml"
-"$BIN/ase-tune" "$OUT/dyn.yaml" -o "$OUT/dyn_result.yaml" --quiet > "$OUT/dyn_report.txt"
+"$BIN/ase-tune" "$OUT/dyn.yaml" --parameters "$OUT/dyn_result.yaml" --quiet -o "$OUT/dyn_report.json"
 grep -q "success: true" "$OUT/dyn_result.yaml" && grep -q '"lead": {kind: lead_lag' "$OUT/dyn_result.yaml"
-/usr/bin/python3 - "$OUT/dyn_report.txt" <<'PY'
-import re, sys
-z = float(re.search(r"after plant nominal: .*?min zeta in band = ([-0-9.e]+)", open(sys.argv[1]).read()).group(1))
+/usr/bin/python3 - "$OUT/dyn_report.json" <<'PY'
+import json, sys
+rows = json.load(open(sys.argv[1]))["tables"]["plants"]["rows"]
+z = [r["min_damping"] for r in rows if r["stage"] == "after" and r["plant"] == "nominal"][0]
 assert z >= 0.15 - 1e-6, z
 print("dynamic element OK")
 PY
@@ -121,26 +123,26 @@ grep -q "status: ok" "$OUT/lqg.yaml"
   echo "solver: {method: ipopt, max_iterations: 20}"
   grep -v "^#\|^status" "$OUT/lqg.yaml"; } > "$OUT/lqg_tune.yaml"
 set +e
-"$BIN/ase-tune" "$OUT/lqg_tune.yaml" -o "$OUT/lqg_result.yaml" --quiet > "$OUT/lqg_report.txt" 2>&1
+"$BIN/ase-tune" "$OUT/lqg_tune.yaml" --parameters "$OUT/lqg_result.yaml" --quiet -o "$OUT/lqg_report.json"
 set -e
-/usr/bin/python3 - "$OUT/lqg_report.txt" <<'PY'
-import re, sys
-rep = open(sys.argv[1]).read()
-j = [float(re.search(r"%s plant nominal: J = ([-0-9.e]+)" % w, rep).group(1)) for w in ("before", "after")]
+/usr/bin/python3 - "$OUT/lqg_report.json" <<'PY'
+import json, sys
+rep = json.load(open(sys.argv[1]))
+j = [[r["cost"] for r in rep["tables"]["plants"]["rows"] if r["stage"] == w][0] for w in ("before", "after")]
 assert j[1] < j[0], (j, rep)
 print("LQG start OK: J %.4g -> %.4g" % tuple(j))
 PY
 # Gain margin 1.5 (3.5 dB) at the loop break point: loop-gain copies x1.5 and x1/1.5 must be
 # stable and meet the damping requirement after tuning; a factor <= 1 is an input error.
 sed "s/^constraints:/constraints:\n  gain_margin: 1.5/" "$OUT/tune.yaml" > "$OUT/margin.yaml"
-"$BIN/ase-tune" "$OUT/margin.yaml" -o "$OUT/margin_result.yaml" --quiet > "$OUT/margin_report.txt"
+"$BIN/ase-tune" "$OUT/margin.yaml" --parameters "$OUT/margin_result.yaml" --quiet -o "$OUT/margin_report.json"
 grep -q "success: true" "$OUT/margin_result.yaml"
-/usr/bin/python3 - "$OUT/margin_report.txt" <<'PY'
-import re, sys
-rep = open(sys.argv[1]).read()
+/usr/bin/python3 - "$OUT/margin_report.json" <<'PY'
+import json, sys
+rows = json.load(open(sys.argv[1]))["tables"]["plants"]["rows"]
 for f in ("1.5", "0.6666666666666666"):
-    m = re.search(r"after plant nominal \(loop gain x%s at force2\): J = ([-0-9.e]+), .*?min zeta in band = ([-0-9.e]+)" % f, rep)
-    assert m and float(m.group(2)) >= 0.15 - 1e-6, (f, rep)
+    m = [r for r in rows if r["stage"] == "after" and r["plant"] == "nominal (loop gain x%s at force2)" % f]
+    assert m and m[0]["min_damping"] >= 0.15 - 1e-6, (f, rows)
 print("gain margin OK")
 PY
 sed "s/^constraints:/constraints:\n  gain_margin: 0.5/" "$OUT/tune.yaml" > "$OUT/badmargin.yaml"
@@ -166,13 +168,13 @@ YAML
 # (white noise on all three gust columns is badly scaled: 30 Ipopt iterations may not converge;
 # the point here is one plant per operating point, so exit 0 or 1 both pass)
 set +e
-"$BIN/ase-tune" "$OUT/points.yaml" -o "$OUT/points_result.yaml" --quiet > "$OUT/points_report.txt" 2>&1
+"$BIN/ase-tune" "$OUT/points.yaml" --parameters "$OUT/points_result.yaml" --quiet --format csv > "$OUT/points_report.csv"
 rc=$?
 set -e
 [ "$rc" = 0 ] || [ "$rc" = 1 ]
 grep -q "K: \[\[" "$OUT/points_result.yaml"
-grep -q "^after plant goland@V=100: J" "$OUT/points_report.txt"
-grep -q "^after plant goland@V=120,rho=1.1: J" "$OUT/points_report.txt"
+grep -q "^after,goland@V=100," "$OUT/points_report.csv"
+grep -q "^after,\"goland@V=120,rho=1.1\"," "$OUT/points_report.csv"
 sed 's/{V: 100}/{W: 100}/' "$OUT/points.yaml" > "$OUT/badpoint.yaml"
 set +e
 "$BIN/ase-tune" "$OUT/badpoint.yaml" --quiet > /dev/null 2> "$OUT/badpoint.err"

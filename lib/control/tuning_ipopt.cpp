@@ -84,7 +84,7 @@ class TuningTnlp : public Ipopt::TNLP {
                              Number, Number, Number, Number, Index, const Ipopt::IpoptData*,
                              Ipopt::IpoptCalculatedQuantities*) override {
     t_.iterate(iter);
-    return true;
+    return !t_.stalled();  // false stops Ipopt (User_Requested_Stop)
   }
   void finalize_solution(Ipopt::SolverReturn, Index, const Number*, const Number*, const Number*,
                          Index, const Number*, const Number*, Number, const Ipopt::IpoptData*,
@@ -128,6 +128,8 @@ std::string status_text(Ipopt::ApplicationReturnStatus s) {
       return "Ipopt: error in step computation";
     case Ipopt::Invalid_Number_Detected:
       return "Ipopt: invalid number detected";
+    case Ipopt::User_Requested_Stop:
+      return "Ipopt: stopped (the constraint violation no longer decreased)";
     default:
       return "Ipopt: return status " + std::to_string(static_cast<int>(s));
   }
@@ -150,6 +152,7 @@ void run_ipopt(const TuningProblem& pb, const SolverOptions& o, double scale, Tr
   const auto s = app->OptimizeTNLP(nlp);
   t.result.status = status_text(s);
   t.result.success = s == Ipopt::Solve_Succeeded || s == Ipopt::Solved_To_Acceptable_Level;
+  t.solver_infeasible = s == Ipopt::Infeasible_Problem_Detected;
 }
 
 }  // namespace ase::control::detail

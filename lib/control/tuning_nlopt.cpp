@@ -18,6 +18,7 @@ struct Context {
   int last_constraint_eval = -1;
   TuningEvaluation cache;
   Eigen::VectorXd x;
+  nlopt_opt opt = nullptr;  ///< the running local optimizer (forced stop on a stall)
 };
 
 const TuningEvaluation& at(Context& c, unsigned n, const double* x) {
@@ -27,6 +28,7 @@ const TuningEvaluation& at(Context& c, unsigned n, const double* x) {
     c.cache = evaluate(c.pb, c.x, false, c.scale);
     c.t.record(c.x, c.cache, c.scale, false);
     c.t.iterate(c.t.result.evaluations);
+    if (c.opt && c.t.stalled()) nlopt_force_stop(c.opt);
   }
   return c.cache;
 }
@@ -90,7 +92,9 @@ nlopt_result local_run(Context& c, const SolverOptions& o, Eigen::VectorXd& x) {
   Eigen::VectorXd step = (0.1 * x.cwiseAbs()).cwiseMax(0.05);
   nlopt_set_initial_step(opt, step.data());
   double f = 0;
+  c.opt = opt;
   const nlopt_result r = nlopt_optimize(opt, x.data(), &f);
+  c.opt = nullptr;
   nlopt_destroy(opt);
   return r;
 }
@@ -98,7 +102,7 @@ nlopt_result local_run(Context& c, const SolverOptions& o, Eigen::VectorXd& x) {
 }  // namespace
 
 void run_nlopt(const TuningProblem& pb, const SolverOptions& o, double scale, Tracker& t) {
-  Context c{pb, scale, t, -1, {}, {}};
+  Context c{pb, scale, t, -1, {}, {}, nullptr};
   if (o.kind == SolverKind::bobyqa && pb.constraint_count() > 0) {
     t.result.status = "NLopt BOBYQA handles bounds only: use COBYLA for damping constraints";
     return;
@@ -119,6 +123,7 @@ void run_nlopt(const TuningProblem& pb, const SolverOptions& o, double scale, Tr
     const nlopt_result r = local_run(c, o, x);
     last = result_text(r);
     if (r > 0) ++ok_runs;
+    if (t.stalled()) break;  // infeasible: further starts only repeat the stall
   }
   const char* name = o.kind == SolverKind::bobyqa ? "BOBYQA" : "COBYLA";
   t.result.success = ok_runs > 0 && t.best_violation <= 1e-6;

@@ -17,6 +17,10 @@ void Tracker::record(const Eigen::VectorXd& p, const TuningEvaluation& e, double
   if (gradient) ++result.gradient_evaluations;
   if (!e.stable) return;
   const double viol = e.constraints.size() ? std::max(0.0, e.constraints.maxCoeff()) : 0.0;
+  if (viol < stall_reference * (1 - 1e-3)) {
+    stall_reference = viol;
+    last_improvement = result.evaluations;
+  }
   const double f = e.objective * scale;
   const bool better =
       viol < best_violation - 1e-12 || (viol <= best_violation + 1e-12 && f < result.objective);
@@ -32,6 +36,11 @@ void Tracker::record(const Eigen::VectorXd& p, const TuningEvaluation& e, double
   row.objective = f;
   row.max_constraint = e.constraints.size() ? e.constraints.maxCoeff() : 0.0;
   result.history.push_back(row);
+}
+
+bool Tracker::stalled() const {
+  return best_violation > kFeasibilityTolerance &&
+         result.evaluations - last_improvement >= kStallEvaluations;
 }
 
 void Tracker::iterate(int iter) {
@@ -54,7 +63,13 @@ TuningResult solve(const TuningProblem& problem, const SolverOptions& options) {
     throw NumericalError(msg.str());
   }
   const double scale = e0.objective > 0 ? e0.objective : 1.0;
-  detail::Tracker t{options, {}, std::numeric_limits<double>::infinity(), 0};
+  detail::Tracker t{options,
+                    {},
+                    std::numeric_limits<double>::infinity(),
+                    0,
+                    std::numeric_limits<double>::infinity(),
+                    0,
+                    false};
   const auto names = problem.constraint_names();
   for (Eigen::Index i = 0; i < e0.constraints.size(); ++i)
     if (e0.constraints(i) > 0)
@@ -64,8 +79,28 @@ TuningResult solve(const TuningProblem& problem, const SolverOptions& options) {
     detail::run_ipopt(problem, options, scale, t);
   else
     detail::run_nlopt(problem, options, scale, t);
+  const bool stalled = t.stalled();
+  const bool solver_infeasible = t.solver_infeasible;
   TuningResult r = std::move(t.result);
   if (r.parameters.size() == 0) r.parameters = p0;
+  // Violated at the best point: infeasible when the solver converged there or the violation
+  // stalled; after an iteration limit it is only "not yet feasible" (the status says why).
+  Eigen::Index worst = 0;
+  if (r.constraints.size() > 0 && r.constraints.maxCoeff(&worst) > kFeasibilityTolerance) {
+    r.violated_constraint = names[static_cast<std::size_t>(worst)];
+    r.violation = r.constraints(worst);
+    r.stalled = stalled;
+    r.infeasible = stalled || r.success || solver_infeasible;
+    r.success = false;
+  }
+  if (r.infeasible) {
+    std::ostringstream msg;
+    msg << "infeasible: constraint '" << r.violated_constraint << "' = " << r.violation
+        << " > 0 at the best point found after " << r.evaluations << " evaluations"
+        << (stalled ? " (stopped: the violation no longer decreased)" : "") << " [" << r.status
+        << "]";
+    r.status = msg.str();
+  }
   const ControllerStructure ctrl = problem.controller();
   r.controller_gain = ctrl.augmented_gain(r.parameters);
   r.gain = r.controller_gain.topLeftCorner(problem.gain.value.rows(), problem.gain.value.cols());

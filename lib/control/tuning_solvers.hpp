@@ -33,9 +33,24 @@ struct HistoryRow {
   double max_constraint = 0;  ///< largest constraint value (0 if none)
 };
 
+/// A constraint value above this at the best point makes the problem infeasible (TuningResult).
+inline constexpr double kFeasibilityTolerance = 1e-6;
+/// The solvers stop when the best constraint violation (above kFeasibilityTolerance) has not
+/// decreased by 0.1 % over this many evaluations: the constraints cannot be met from here.
+inline constexpr int kStallEvaluations = 300;
+
 struct TuningResult {
   bool success = false;
-  std::string status;               ///< solver's own status text
+  std::string status;  ///< solver's own status text; "infeasible: ..." (below)
+  /// The best point violates a constraint by more than kFeasibilityTolerance: success is false,
+  /// the status names the constraint and its value (the solver's status follows in brackets).
+  /// Infeasible means the solver converged to, or stalled at, that point; a point still violated
+  /// when an iteration limit ends the run has success false, infeasible false and the
+  /// violated constraint below.
+  bool infeasible = false;
+  std::string violated_constraint;  ///< largest violation at the best point ("" if none)
+  double violation = 0;             ///< its value (> kFeasibilityTolerance), else 0
+  bool stalled = false;             ///< stopped early because the violation stopped decreasing
   Eigen::VectorXd parameters;       ///< best feasible-or-least-infeasible point found
   Eigen::MatrixXd gain;             ///< static part K (nu x ny) at `parameters`
   Eigen::MatrixXd controller_gain;  ///< augmented K_a = [D_c C_c; B_c A_c] (controller_element.hpp)
@@ -49,6 +64,9 @@ struct TuningResult {
   std::vector<HistoryRow> history;
 };
 
+/// Infeasible constraints (a damping or RMS requirement no controller of the structure meets)
+/// end in TuningResult::infeasible with the constraint named, early when the violation stalls
+/// (kStallEvaluations), instead of running to the iteration limit.
 /// @throws NumericalError when a plant's closed loop is unstable at the start (the message names
 /// the plant and its largest real part and suggests the LQR start); InputError on a bad problem.
 TuningResult solve(const TuningProblem& problem, const SolverOptions& options = {});

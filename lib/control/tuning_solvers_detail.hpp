@@ -13,9 +13,15 @@ struct Tracker {
   TuningResult result;
   double best_violation = std::numeric_limits<double>::infinity();
   int iteration = 0;
+  double stall_reference = std::numeric_limits<double>::infinity();
+  int last_improvement = 0;        ///< evaluations at the last 0.1 % decrease of the violation
+  bool solver_infeasible = false;  ///< the solver itself reported local infeasibility
 
   void record(const Eigen::VectorXd& p, const TuningEvaluation& e, double scale, bool gradient);
   void iterate(int iter);
+  /// The best violation is above kFeasibilityTolerance and has not decreased by 0.1 % over
+  /// kStallEvaluations evaluations: the adapters stop.
+  bool stalled() const;
 };
 
 void run_ipopt(const TuningProblem& pb, const SolverOptions& o, double scale, Tracker& t);
