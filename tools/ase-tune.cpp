@@ -48,7 +48,8 @@ int main(int argc, char** argv) {
       "ase-tune: structured output-feedback gain tuning (Ipopt / NLopt), or an LQR / LQG "
       "reference design. TUNE: report tables (plants, signals, poles, parameters, constraints) "
       "on stdout or -o; --parameters FILE: the tuned gain and elements as YAML. An infeasible "
-      "constraint is named and exits 1."};
+      "constraint is named and exits 1.",
+      "ase-tune"};
   ase::tool::setup_app(app,
                        "ase-tune tune.yaml --parameters result.yaml -o report.json   |   "
                        "ase-tune --lqr plant.yaml --q 1,1,1,1 --r 0.1");

@@ -45,7 +45,9 @@ TEST(TuningInfeasible, NamedAndStoppedEarly) {
     const TuningResult r = solve(unreachable_damping(), o);
     EXPECT_FALSE(r.success) << r.status;
     EXPECT_TRUE(r.infeasible) << r.status;
-    if (kind == SolverKind::multistart) EXPECT_TRUE(r.stalled) << r.status;
+    if (kind == SolverKind::multistart) {
+      EXPECT_TRUE(r.stalled) << r.status;
+    }
     EXPECT_EQ(r.violated_constraint, "slow: damping");
     EXPECT_GT(r.violation, kFeasibilityTolerance);
     EXPECT_EQ(r.violation, r.constraints.maxCoeff());

@@ -105,6 +105,12 @@ TEST(AseTune, LqrWithATuningFileIsAnError) {
   EXPECT_NE(ok.out.find("status: ok"), std::string::npos);
 }
 
+TEST(AseTune, VersionNamesTheTool) {
+  const auto r = test::run_tool("ase-tune", "--version");  // printed " (asekit) 0.1.0"
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out.rfind("ase-tune (asekit)", 0), 0u) << r.out;
+}
+
 TEST(AseTune, CountsArePositiveIntegers) {
   const auto dir = test::temp_dir();
   const std::pair<std::string, std::string> cases[] = {
