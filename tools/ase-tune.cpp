@@ -102,6 +102,12 @@ int main(int argc, char** argv) {
       };
     const auto r = ase::control::solve(study.problem, opts);
     if (opts.progress) std::cerr << "\n";
+    if (!o.quiet) {  // the summary the text tables leave out (JSON has it as metadata)
+      for (const auto& v : r.start_violations)
+        std::cerr << "note: constraint infeasible at the start: " << v << "\n";
+      std::cerr << "status: " << r.status << " (" << r.evaluations << " evaluations, "
+                << r.gradient_evaluations << " with gradient)\n";
+    }
     if (!params.empty()) {
       ase::control::write_tuned_parameters(out, study, r);
       emit(params, out.str());

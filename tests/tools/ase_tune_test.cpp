@@ -62,6 +62,12 @@ TEST(AseTune, NormalRunReportsTablesAndWritesParameters) {
             doc["tables"]["parameters"]["rows"][0]["value"].get<double>());
   EXPECT_TRUE(p.root()["status"]["success"].boolean());
   EXPECT_NE(test::read_text(dir / "history.csv").find("iteration,evaluations"), std::string::npos);
+  // Without -q the text tables and the summary on stderr (status, start violations).
+  const auto text = test::run_tool("ase-tune", (dir / "tune.yaml").string());
+  ASSERT_EQ(text.exit_code, 0) << text.err;
+  EXPECT_NE(text.out.find("min_damping"), std::string::npos) << text.out;
+  EXPECT_NE(text.err.find("status: Ipopt: solve succeeded ("), std::string::npos) << text.err;
+  EXPECT_NE(text.err.find("infeasible at the start: nominal: damping"), std::string::npos);
 }
 
 TEST(AseTune, UnnamedFilePlantIsCalledByItsFileStem) {
