@@ -1,5 +1,6 @@
 #include "asekit/core/sweep_range.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 
@@ -33,6 +34,27 @@ double parse_field(std::string_view field, std::string_view label, std::string_v
   return v;
 }
 
+/// Digits after the point of a plain decimal ("-0.05" -> 2, "3" -> 0); -1 for other syntax.
+int decimal_digits(std::string_view field) {
+  std::size_t i = (!field.empty() && (field[0] == '-' || field[0] == '+')) ? 1 : 0;
+  int digits = -1, integer = 0;
+  for (; i < field.size(); ++i) {
+    const char c = field[i];
+    if (c == '.' && digits < 0) {
+      digits = 0;
+    } else if (c >= '0' && c <= '9') {
+      if (digits >= 0)
+        ++digits;
+      else
+        ++integer;
+    } else {
+      return -1;
+    }
+  }
+  if (integer + std::max(digits, 0) == 0) return -1;
+  return std::max(digits, 0) <= 15 ? std::max(digits, 0) : -1;
+}
+
 [[noreturn]] void fail(std::string_view what, std::string_view text, const std::string& why) {
   throw InputError(std::string(what) + " '" + std::string(text) + "': " + why);
 }
@@ -46,7 +68,13 @@ std::vector<double> SweepRange::values() const {
     const double count = (stop - start) / step;
     const auto n = static_cast<std::size_t>(std::floor(count + 1e-9));
     out.reserve(n + 1);
-    for (std::size_t i = 0; i <= n; ++i) out.push_back(start + static_cast<double>(i) * step);
+    // Exact decimals: S + i H in integers (|.| < 2^53, so exact), one correctly rounded division.
+    const double scale = decimals >= 0 ? std::pow(10.0, decimals) : 0.0;
+    const double s = std::round(start * scale), h = std::round(step * scale);
+    const bool exact = decimals >= 0 && std::abs(s) + static_cast<double>(n) * std::abs(h) < 0x1p53;
+    for (std::size_t i = 0; i <= n; ++i)
+      out.push_back(exact ? (s + static_cast<double>(i) * h) / scale
+                          : start + static_cast<double>(i) * step);
     if (std::abs(out.back() - stop) <= 1e-9 * std::abs(step)) out.back() = stop;
   } else {
     const double count = std::log(stop / start) / std::log(step);
@@ -86,6 +114,8 @@ SweepRange parse_sweep_range(std::string_view text, bool logarithmic, std::strin
   r.step = parse_field(fields[1], logarithmic ? "STEP (ratio)" : "STEP", text, what);
   r.stop = parse_field(fields[2], "STOP", text, what);
   if (!logarithmic) {
+    const int ds = decimal_digits(fields[0]), dh = decimal_digits(fields[1]);
+    r.decimals = ds < 0 || dh < 0 ? -1 : std::max(ds, dh);
     if (r.step == 0.0) fail(what, text, "STEP is zero (expected a non-zero step towards STOP)");
     if (r.start != r.stop && (r.stop - r.start) * r.step < 0.0) {
       fail(what, text,

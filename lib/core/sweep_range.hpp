@@ -11,7 +11,11 @@ namespace ase {
 /// A swept parameter's values.
 ///
 /// Linear: p_i = START + i STEP, i = 0, 1, ... while p_i does not pass STOP (a last point within
-/// 1e-9 STEP of STOP is snapped onto STOP, so 0:0.1:1 ends at exactly 1).
+/// 1e-9 STEP of STOP is snapped onto STOP, so 0:0.1:1 ends at exactly 1). When START and STEP
+/// were written as plain decimals (`decimals` >= 0, set by parse_sweep_range), p_i is the double
+/// nearest to the exact decimal START + i STEP, computed as (S + i H) / 10^d with the integers
+/// S = START 10^d, H = STEP 10^d: 0:0.05:1 gives 0.15, not 0.15000000000000002, and the values
+/// print as they were meant.
 /// Logarithmic: p_i = START FACTOR^i with FACTOR = STEP (a ratio, not a difference), same rule;
 /// START and STOP must be non-zero and of the same sign.
 struct SweepRange {
@@ -20,6 +24,9 @@ struct SweepRange {
   double step = 0.0;  ///< difference (linear) or ratio (logarithmic)
   double stop = 0.0;
   bool logarithmic = false;
+  /// Digits after the decimal point of START and STEP (the larger), when both are plain decimals
+  /// (no exponent, at most 15 digits after the point); -1: unknown, values by floating point.
+  int decimals = -1;
 
   /// Every value of the range, START first. START == STOP gives one value.
   std::vector<double> values() const;

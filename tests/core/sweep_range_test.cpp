@@ -34,6 +34,25 @@ TEST(SweepRange, LinearEndsExactlyOnStop) {
   EXPECT_EQ(down.values().size(), 5u);
 }
 
+// Found when tried: 0:0.05:1 gave 0.15000000000000002 (0 + 3 * 0.05) in the locus CSV.
+TEST(SweepRange, DecimalGridValuesAreExact) {
+  const auto v = parse_sweep_range("gain=0:0.05:1", false, "--sweep").values();
+  ASSERT_EQ(v.size(), 21u);
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    // The decimal text of value i (hundredths i * 5), read as a double: the nearest double.
+    const std::string text = std::to_string(i * 5 / 100) + "." + std::to_string(i * 5 % 100 / 10) +
+                             std::to_string(i * 5 % 10);
+    EXPECT_EQ(v[i], std::stod(text)) << text;
+  }
+  EXPECT_EQ(v[3], 0.15);
+  const auto w = parse_sweep_range("V=100.5:-0.1:99", false, "--sweep").values();
+  EXPECT_EQ(w[3], 100.2);
+  EXPECT_EQ(w.back(), 99.0);
+  EXPECT_EQ(parse_sweep_range("gain=0:-0.05:-5", false, "--sweep").values()[7], -0.35);
+  // Exponent syntax keeps the floating-point rule.
+  EXPECT_EQ(parse_sweep_range("gain=0:5e-2:1", false, "--sweep").decimals, -1);
+}
+
 TEST(SweepRange, LogarithmicUsesRatio) {
   const auto v = parse_sweep_range("gain=1:10:1000", true, "--sweep").values();
   ASSERT_EQ(v.size(), 4u);
