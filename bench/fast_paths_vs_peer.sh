@@ -180,9 +180,14 @@ work = sys.argv[1]
 t = lambda name: tuple(map(float, open(f"{work}/{name}.time").read().split()))
 peer = {l.split()[0]: tuple(map(float, l.split()[1:])) for l in open(f"{work}/peer.out") if l.strip()}
 def eig_table(name):
-    d = json.load(open(f"{work}/{name}.json"))
-    pts = [p for p in d["points"] if not p["refined"]]
-    return d, np.array([[complex(e["real"], e["imag"]) for e in p["eigenvalues"]] for p in pts])
+    d = json.load(open(f"{work}/{name}.json"))  # ase-rlocus tables (docs/analysis-rlocus.md)
+    b = d["tables"]["branches"]
+    param = b["columns"][0]["name"]
+    pts = {}
+    for r in b["rows"]:
+        if r["point"] == "grid":
+            pts.setdefault(r[param], []).append(complex(r["real"], r["imag"]))
+    return d, np.array(list(pts.values()))
 def set_error(a, b):  # worst relative distance of each fast eigenvalue to the dense set
     return max(np.min(np.abs(b[k][None, :] - a[k][:, None]), axis=1).max() /
                max(1.0, np.abs(a[k]).max()) for k in range(len(a)))
@@ -190,13 +195,14 @@ rows = []
 for work_item, peer_key in (("locus", "locus"), ("sweep", "sweep")):
     fast, dense = t(f"{work_item}_fast"), t(f"{work_item}_dense")
     df, ef = eig_table(f"{work_item}_fast"); dd, ed = eig_table(f"{work_item}_dense")
-    m = df.get("method", {})
-    fallbacks = (m.get("dense_intervals") if m.get("name") == "continuation" else m.get("dense_points"))
-    cross_f = sorted(c["param"] for c in df["crossings"])
-    cross_d = sorted(c["param"] for c in dd["crossings"]
-                     if m.get("name") != "tracked" or c["branch"] in m.get("branches", []))
+    m = df["metadata"]
+    fallbacks = int(m["method.dense_intervals"] if m["method"] == "continuation" else m.get("method.dense_points", 0))
+    followed = [int(x) for x in m.get("method.branches", "").split(",") if x]
+    cross_f = sorted(c["value"] for c in df["tables"]["crossings"]["rows"])
+    cross_d = sorted(c["value"] for c in dd["tables"]["crossings"]["rows"]
+                     if m["method"] != "tracked" or c["branch"] in followed)
     cross = max((abs(a - b) for a, b in zip(cross_f, cross_d)), default=0.0) if len(cross_f) == len(cross_d) else float("nan")
-    rows.append((work_item, peer[peer_key], fast, dense, fallbacks, set_error(ef, ed), cross, m.get("summary", "")))
+    rows.append((work_item, peer[peer_key], fast, dense, fallbacks, set_error(ef, ed), cross, m.get("method_summary", "")))
 gf, gd = t("gust_fast"), t("gust_dense")
 gerr, ncases = open(f"{work}/gust_accuracy").read().split()
 rows.append(("gust", peer["gust"], gf, gd, "-", float(gerr), 0.0, f"{ncases} cases"))

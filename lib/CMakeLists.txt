@@ -35,7 +35,7 @@ set(ASE_UMBRELLA_HEADERS ${ASE_UMBRELLA_HEADERS} CACHE INTERNAL "Generated umbre
 ase_domain(core DEPS Eigen3::Eigen)
 ase_domain(linalg DEPS asekit_core ase_slicot ase_suitesparse ase_spectra ${CMAKE_DL_LIBS})
 ase_domain(io DEPS asekit_core yaml-cpp nlohmann_json::nlohmann_json PkgConfig::MATIO)
-ase_domain(analysis DEPS asekit_linalg)
+ase_domain(analysis DEPS asekit_linalg asekit_io)
 ase_domain(periodic DEPS asekit_linalg asekit_analysis)
 ase_domain(structure DEPS asekit_linalg asekit_analysis asekit_io)
 ase_domain(aero DEPS asekit_linalg asekit_io PkgConfig::NLOPT)

@@ -9,10 +9,11 @@
 #include "asekit/aeroelastic/flight_parameters.hpp"
 #include "asekit/aeroelastic/pk_flutter.hpp"
 #include "asekit/core/error.hpp"
-#include "asekit/io/atomic_file.hpp"
-#include "asekit/io/number_format.hpp"
 #include "asekit/core/frequency_damping.hpp"
 #include "asekit/core/sweep_range.hpp"
+#include "asekit/io/atomic_file.hpp"
+#include "asekit/io/number_format.hpp"
+#include "asekit/io/result_writer.hpp"
 #include "support/operating_overrides.hpp"
 #include "support/tool_main.hpp"
 
@@ -34,18 +35,11 @@ std::string to_csv(const FlutterSweep& s) {
   return o.str();
 }
 
+/// The crossings table of core/axis_crossing.hpp (the schema of ase-rlocus), its JSON rows.
 nlohmann::json crossings_json(const FlutterSweep& s) {
-  nlohmann::json list = nlohmann::json::array();
-  for (const FlutterCrossing& c : s.crossings)
-    list.push_back({{"param", c.param},
-                    {"value", c.value},
-                    {"freq_hz", c.frequency_hz()},
-                    {"omega", c.omega},
-                    {"branch", c.branch + 1},
-                    {"branch_name", s.branch_names.at(static_cast<std::size_t>(c.branch))},
-                    {"direction", c.direction > 0 ? "unstable" : "stable"},
-                    {"kind", c.kind}});
-  return list;
+  std::ostringstream o;
+  write_result(o, {"ase-flutter", {}, {crossing_table(axis_crossings(s))}}, OutputFormat::json);
+  return nlohmann::json::parse(o.str())["tables"]["crossings"]["rows"];
 }
 
 std::string to_json(const FlutterSweep& s, const std::string& method, double rho) {

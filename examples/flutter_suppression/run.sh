@@ -63,11 +63,11 @@ assert pm["K"].shape == (1, 2) and list(pm["K"][0]) == k, (pm["K"], k)
 assert pm["washout_k"][0, 0] == float(re.search(r"washout.*? k: ([-0-9.e]+)", res).group(1))
 assert pm["success"][0, 0] == 1
 assert len(cons) == 9 and max(cons) <= 1e-6, cons
-before = [c for c in json.load(open(out + "/rlocus_before.json"))["crossings"]
+before = [c for c in json.load(open(out + "/rlocus_before.json"))["tables"]["crossings"]["rows"]
           if c["direction"] == "to_unstable"]
-v_ol = min(c["param"] for c in before)
+v_ol = min(c["value"] for c in before)
 assert abs(v_ol - 137.2) < 0.03 * 137.2, v_ol  # Goland: 137.2 m/s (docs/aeroelastic.md)
-after = json.load(open(out + "/rlocus_after_165.json"))["crossings"]
+after = json.load(open(out + "/rlocus_after_165.json"))["tables"]["crossings"]["rows"]
 assert any(c["direction"] == "to_stable" for c in after), after
 
 # Closed loop on the grid: plant + tuned controller (controller.mat written by ase-tune).

@@ -41,12 +41,13 @@ def closed(k):
     return np.linalg.eigvals(A + k * B @ C)
 
 def check_table(path):
-    lines = [l for l in open(path) if not l.startswith("#")]
-    assert lines[0].strip() == "param,branch,real,imag,freq_hz,damping,dominant_states", lines[0]
-    rows = list(csv.DictReader(lines))
+    lines = open(path).readlines()
+    assert not any(l.startswith("#") for l in lines), "comment lines in the CSV"
+    assert lines[0].strip() == "gain,point,branch,real,imag,freq_hz,damping,dominant_states", lines[0]
+    rows = [r for r in csv.DictReader(lines) if r["point"] != "crossing"]
     by_param = {}
     for r in rows:
-        by_param.setdefault(float(r["param"]), []).append(complex(float(r["real"]), float(r["imag"])))
+        by_param.setdefault(float(r["gain"]), []).append(complex(float(r["real"]), float(r["imag"])))
     for k, got in by_param.items():
         ref = closed(k)
         assert len(got) == len(ref)
@@ -74,20 +75,22 @@ check_table(f"{out}/log.csv")
 # Velocity feedback with a negative gain adds damping: every pole stays stable.
 assert all(z.real < 0 for zs in damper.values() for z in zs)
 
-doc = json.load(open(f"{out}/destabilizing.json"))
-assert doc["crossings"], "expected crossings for positive velocity feedback"
-for c in doc["crossings"]:
-    ev = closed(c["param"])
+doc = json.load(open(f"{out}/destabilizing.json"))["tables"]
+crossings = doc["crossings"]["rows"]
+assert crossings, "expected crossings for positive velocity feedback"
+for c in crossings:
+    assert c["parameter"] == "gain", c
+    ev = closed(c["value"])
     i = np.argmin(abs(ev - 1j * c["omega"]))
     assert abs(ev[i].real) < 1e-7 and abs(ev[i].imag - c["omega"]) < 1e-6, (c, ev)
     assert c["direction"] in ("to_unstable", "to_stable")
 # Zeros of the open loop vel2/force2: G(z) = 0 (or z = 0, where the velocity output vanishes).
-zeros = [complex(z["real"], z["imag"]) for z in doc["zeros"]]
+zeros = [complex(z["real"], z["imag"]) for z in doc["zeros"]["rows"]]
 assert zeros
 for z in zeros:
     g = (C @ np.linalg.solve(z * np.eye(2 * n) - A, B))[0, 0] if abs(z) > 1e-9 else 0.0
     assert abs(g) < 1e-8, (z, g)
-print(f"rlocus example: {len(damper)} gains checked, {len(doc['crossings'])} crossings, "
+print(f"rlocus example: {len(damper)} gains checked, {len(crossings)} crossings, "
       f"{len(zeros)} zeros")
 PY
 

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "asekit/core/axis_crossing.hpp"
 #include "asekit/core/state_space.hpp"
 
 namespace ase {
@@ -32,6 +33,11 @@ struct FlutterSweep {
   std::vector<std::string> branch_names;  ///< mode names (p-k) or "branch<i>" (state space)
   std::vector<FlutterCrossing> crossings;
 };
+
+/// The sweep's crossings in the one crossing schema of asekit (core/axis_crossing.hpp, table
+/// `crossings`): parameter = FlutterCrossing::param, 1-based branch, branch_name from
+/// branch_names (when there is one), direction, kind; no bracket.
+std::vector<AxisCrossing> axis_crossings(const FlutterSweep& sweep);
 
 /// Classifies a crossing: divergence when omega <= tol * max(1, omega_ref).
 std::string crossing_kind(double omega, double omega_reference);

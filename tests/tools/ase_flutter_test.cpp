@@ -27,7 +27,12 @@ TEST(AseFlutter, CsvColumnsAndJsonCrossings) {
     const nlohmann::json j = nlohmann::json::parse(ase::test::read_text(out));
     ASSERT_GE(j.at("crossings").size(), 1u) << method;
     const nlohmann::json& c = j["crossings"][0];
-    EXPECT_EQ(c.at("param"), "velocity");
+    // The one crossing schema of ase-flutter and ase-rlocus (core/axis_crossing.hpp): the
+    // parameter's name under `parameter` (was `param`), direction to_unstable (was unstable).
+    EXPECT_EQ(c.at("parameter"), "velocity");
+    EXPECT_FALSE(c.contains("param"));
+    EXPECT_EQ(c.at("direction"), "to_unstable");
+    EXPECT_EQ(c.at("branch").get<int>(), c.at("branch").get<double>());
     EXPECT_EQ(c.at("kind"), "flutter");
     EXPECT_NEAR(c.at("value").get<double>(), 137.2, 0.02 * 137.2) << method;
     EXPECT_NEAR(c.at("freq_hz").get<double>() * 2.0 * 3.141592653589793, 70.7, 0.02 * 70.7);

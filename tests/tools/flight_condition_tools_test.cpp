@@ -79,7 +79,7 @@ TEST(FlightConditionTools, SameAtSamePlantInEveryTool) {
   ASSERT_EQ(rl.exit_code, 0) << rl.err;
   std::vector<cd> rlocus;
   const auto rl_json = nlohmann::json::parse(rl.out);  // (a temporary would dangle in the loop)
-  for (const auto& e : rl_json.at("points").at(0).at("eigenvalues"))
+  for (const auto& e : rl_json.at("tables").at("branches").at("rows"))
     rlocus.emplace_back(e.at("real").get<double>(), e.at("imag").get<double>());
   EXPECT_EQ(sorted(rlocus), engine_eigenvalues(plant.A()));
 
@@ -144,9 +144,10 @@ TEST(FlightConditionTools, DefectsOfTheFormerParsers) {
                typical_section() + " --sweep q=3000:1000:4000 --dominant 0 --format json -q");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto q_json = nlohmann::json::parse(r.out);
-  EXPECT_EQ(q_json.at("parameter"), "q");
-  EXPECT_EQ(q_json.at("points").front().at("param"), 3000.0);
-  EXPECT_EQ(q_json.at("points").back().at("param"), 4000.0);
+  EXPECT_EQ(q_json.at("metadata").at("parameter"), "q");
+  const auto& q_rows = q_json.at("tables").at("branches").at("rows");
+  EXPECT_EQ(q_rows.front().at("q"), 3000.0);
+  EXPECT_EQ(q_rows.back().at("q"), 4000.0);
   r = run_tool("ase-flutter", typical_section() + " --sweep velocity=60:10:80 --at V=70");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_THAT(r.err, HasSubstr("fixed and swept"));
@@ -177,7 +178,7 @@ TEST(FlightConditionTools, FreqHzHasOneDefinition) {
                            typical_section() + " --sweep V=80:1:80 --dominant 0 --format json -q");
   ASSERT_EQ(rl.exit_code, 0) << rl.err;
   const auto rl_json = nlohmann::json::parse(rl.out);
-  for (const auto& e : rl_json.at("points").at(0).at("eigenvalues")) {
+  for (const auto& e : rl_json.at("tables").at("branches").at("rows")) {
     const cd l(e.at("real").get<double>(), e.at("imag").get<double>());
     EXPECT_EQ(e.at("freq_hz").get<double>(), natural_frequency_hz(l));
   }

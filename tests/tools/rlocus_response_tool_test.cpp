@@ -5,11 +5,13 @@
 #include <Eigen/Eigenvalues>
 #include <cmath>
 #include <complex>
+#include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "asekit/io/model_file.hpp"
+#include "asekit/io/text_fields.hpp"
 
 #include "support/test_support.hpp"
 
@@ -24,14 +26,17 @@ std::string model() {
 }
 
 TEST(RlocusTool, CsvColumnsAndCrossingSummary) {
-  const auto out = temp_dir() / "locus.csv";
+  const auto dir = temp_dir();
+  const auto out = dir / "locus.csv";
   const auto r =
       run_tool("ase-rlocus",
                model() + " --sweep gain=0:0.05:1 --feedback 'vel2->force2' -o " + out.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const std::string text = read_text(out);
-  EXPECT_THAT(text, HasSubstr("\nparam,branch,real,imag,freq_hz,damping,dominant_states\n0,1,"));
-  EXPECT_THAT(text, StartsWith("# zero,"));
+  EXPECT_THAT(text,
+              StartsWith("gain,point,branch,real,imag,freq_hz,damping,dominant_states\n0,grid,1,"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "locus.crossings.csv"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "locus.zeros.csv"));
   EXPECT_THAT(r.err, HasSubstr("becomes unstable"));
 }
 
@@ -80,20 +85,19 @@ std::vector<std::complex<double>> file_eigenvalues(const std::filesystem::path& 
   return {ev.data(), ev.data() + ev.size()};
 }
 
-/// Eigenvalues of the CSV rows of ase-rlocus whose param equals `param` (within 1e-9).
+/// Eigenvalues of the grid rows of ase-rlocus's branches table (CSV on stdout: up to the first
+/// blank line) whose parameter equals `param` (within 1e-9).
 std::vector<std::complex<double>> csv_eigenvalues(const std::string& text, double param) {
   std::vector<std::complex<double>> out;
   std::istringstream in(text);
   std::string line;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#' || line.rfind("param,", 0) == 0) continue;
-    std::istringstream f(line);
-    std::string p, b, re, im;
-    std::getline(f, p, ',');
-    std::getline(f, b, ',');
-    std::getline(f, re, ',');
-    std::getline(f, im, ',');
-    if (std::abs(std::stod(p) - param) < 1e-9) out.emplace_back(std::stod(re), std::stod(im));
+  std::getline(in, line);  // header
+  std::vector<std::string> f;
+  while (std::getline(in, line) && !line.empty()) {
+    EXPECT_TRUE(split_csv_line(line, f));
+    if (f.size() < 5 || f[1] != "grid") continue;
+    if (std::abs(std::stod(f[0]) - param) < 1e-9)
+      out.emplace_back(std::stod(f[3]), std::stod(f[4]));
   }
   return out;
 }
@@ -144,10 +148,13 @@ TEST(RlocusOperatingSweep, AltitudeSetsIsaDensity) {
   expect_same_spectrum(csv_eigenvalues(r.out, 3000.0), file_eigenvalues(plant), 1e-8);
 }
 
+/// `key` of the first crossing in a JSON document of ase-rlocus (tables.crossings) or ase-flutter
+/// (crossings): the one crossing schema, core/axis_crossing.hpp.
 double first_crossing(const std::string& json_text, const char* key) {
   const auto j = nlohmann::json::parse(json_text);
-  EXPECT_GE(j.at("crossings").size(), 1u);
-  return j.at("crossings").empty() ? 0.0 : j["crossings"][0].at(key).get<double>();
+  const auto& c = j.contains("tables") ? j["tables"]["crossings"]["rows"] : j.at("crossings");
+  EXPECT_GE(c.size(), 1u);
+  return c.empty() ? 0.0 : c[0].at(key).get<double>();
 }
 
 TEST(RlocusOperatingSweep, GolandFlutterSpeedEqualsAseFlutter) {
@@ -161,7 +168,7 @@ TEST(RlocusOperatingSweep, GolandFlutterSpeedEqualsAseFlutter) {
                                              "--format json -q -o " +
                                              (dir / "fl.json").string());
   ASSERT_EQ(f.exit_code, 0) << f.err;
-  const double v_rlocus = first_crossing(read_text(dir / "rl.json"), "param");
+  const double v_rlocus = first_crossing(read_text(dir / "rl.json"), "value");
   const double v_flutter = first_crossing(read_text(dir / "fl.json"), "value");
   // Same engine and state matrix: equal within the crossing tolerance (1e-10 relative).
   EXPECT_NEAR(v_rlocus, v_flutter, 1e-6 * v_flutter);
@@ -260,7 +267,7 @@ TEST(RlocusStudy, GridOfFlightConditionsOneTidyTable) {
                                               " --sweep V=100:5:200 --at altitude=3000 "
                                               "--format json -q --dominant 0");
   ASSERT_EQ(one.exit_code, 0) << one.err;
-  EXPECT_NEAR(first_crossing(one.out, "param"), v3000, 1e-9 * v3000);
+  EXPECT_NEAR(first_crossing(one.out, "value"), v3000, 1e-9 * v3000);
 }
 
 TEST(RlocusStudy, GainStudyJsonAndErrors) {
@@ -273,10 +280,11 @@ TEST(RlocusStudy, GainStudyJsonAndErrors) {
   auto r = run_tool("ase-rlocus", "--study " + (dir / "study.yaml").string() + " --format json -q");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
-  EXPECT_EQ(j.at("cases"), 3);
-  EXPECT_EQ(j.at("failed"), 1);
-  EXPECT_EQ(j.at("parameter"), "gain");
-  for (const auto& row : j.at("rows")) {
+  EXPECT_EQ(j["metadata"].at("cases"), "3");
+  EXPECT_EQ(j["metadata"].at("failed"), "1");
+  EXPECT_EQ(j["metadata"].at("parameter"), "gain");
+  const auto& rows = j["tables"]["cases"]["rows"];
+  for (const auto& row : rows) {
     EXPECT_TRUE(row.contains("feedback"));
     if (row.at("case") == 3) {  // unknown output: the row names the close matches
       EXPECT_EQ(row.at("row"), "error");
@@ -291,9 +299,9 @@ TEST(RlocusStudy, GainStudyJsonAndErrors) {
                                               "'vel2->force2' --format json -q");
   ASSERT_EQ(one.exit_code, 0);
   bool found = false;
-  for (const auto& row : j["rows"])
+  for (const auto& row : rows)
     if (row["case"] == 1 && row["row"] == "crossing") {
-      EXPECT_NEAR(row["value"].get<double>(), first_crossing(one.out, "param"), 1e-12);
+      EXPECT_NEAR(row["value"].get<double>(), first_crossing(one.out, "value"), 1e-12);
       found = true;
       break;
     }

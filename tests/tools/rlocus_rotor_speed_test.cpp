@@ -73,11 +73,11 @@ TEST(AseRlocusRotor, RotorSpeedSweepFindsTheColemanGroundResonanceBand) {
       "ase-rlocus", model.string() + " --sweep rotor_speed=20:5:110 --format json --quiet");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
-  const auto& c = j["crossings"];
+  const auto& c = j["tables"]["crossings"]["rows"];
   ASSERT_EQ(c.size(), 2u) << r.out.substr(0, 2000);
   EXPECT_EQ(c[0]["direction"], "to_unstable");
   EXPECT_EQ(c[1]["direction"], "to_stable");
-  const double lo = c[0]["param"].get<double>(), hi = c[1]["param"].get<double>();
+  const double lo = c[0]["value"].get<double>(), hi = c[1]["value"].get<double>();
   const double lo_ref = coleman_edge(lo - 3.0, lo + 3.0), hi_ref = coleman_edge(hi + 3.0, hi - 3.0);
   EXPECT_GT(coleman_growth(0.5 * (lo_ref + hi_ref)), 0.0);  // one band between the edges
   EXPECT_NEAR(lo, lo_ref, 1e-6 * lo_ref);
