@@ -21,46 +21,37 @@ namespace {
 
 using namespace ase;
 
-std::string to_csv(const FlutterSweep& s) {
-  std::ostringstream o;
-  o << s.param << ",branch,freq_hz,freq_damped_hz,damping,real,imag\n";
+/// The points table and the crossings (core/axis_crossing.hpp, as ase-rlocus); CSV writes the
+/// crossings to FILE_STEM.crossings.csv beside -o FILE (io/result_writer.hpp).
+ResultDocument tables(const FlutterSweep& s) {
+  ResultTable t("points", {{s.param, ""},
+                           {"branch", ""},
+                           {"freq_hz", "Hz"},
+                           {"freq_damped_hz", "Hz"},
+                           {"damping", ""},
+                           {"real", "1/s"},
+                           {"imag", "1/s"}});
   for (std::size_t p = 0; p < s.parameters.size(); ++p)
     for (Eigen::Index b = 0; b < s.eigenvalues.cols(); ++b) {
       const std::complex<double> l = s.eigenvalues(static_cast<Eigen::Index>(p), b);
-      o << format_double(s.parameters[p]) << ',' << (b + 1) << ','
-        << format_double(natural_frequency_hz(l)) << ',' << format_double(damped_frequency_hz(l))
-        << ',' << format_double(damping_ratio(l)) << ',' << format_double(l.real()) << ','
-        << format_double(l.imag()) << '\n';
+      std::vector<TableCell> row{s.parameters[p], static_cast<long long>(b + 1)};
+      for (const double v :
+           {natural_frequency_hz(l), damped_frequency_hz(l), damping_ratio(l), l.real(), l.imag()})
+        row.emplace_back(v);
+      t.add_row(std::move(row));
     }
-  return o.str();
+  return {"ase-flutter", {}, {std::move(t), crossing_table(axis_crossings(s))}};
 }
 
-/// The crossings table of core/axis_crossing.hpp (the schema of ase-rlocus), its JSON rows.
-nlohmann::json crossings_json(const FlutterSweep& s) {
-  std::ostringstream o;
-  write_result(o, {"ase-flutter", {}, {crossing_table(axis_crossings(s))}}, OutputFormat::json);
-  return nlohmann::json::parse(o.str())["tables"]["crossings"]["rows"];
-}
-
+/// JSON: method, param, density and the rows of both tables as `points` and `crossings`.
 std::string to_json(const FlutterSweep& s, const std::string& method, double rho) {
-  nlohmann::json j;
-  j["method"] = method;
+  std::ostringstream o;
+  write_result(o, tables(s), OutputFormat::json);
+  nlohmann::json t = nlohmann::json::parse(o.str())["tables"], j{{"method", method}};
   j["param"] = s.param;
   if (rho > 0.0) j["density"] = rho;
-  nlohmann::json rows = nlohmann::json::array();
-  for (std::size_t p = 0; p < s.parameters.size(); ++p)
-    for (Eigen::Index b = 0; b < s.eigenvalues.cols(); ++b) {
-      const std::complex<double> l = s.eigenvalues(static_cast<Eigen::Index>(p), b);
-      rows.push_back({{s.param, s.parameters[p]},
-                      {"branch", b + 1},
-                      {"freq_hz", natural_frequency_hz(l)},
-                      {"freq_damped_hz", damped_frequency_hz(l)},
-                      {"damping", damping_ratio(l)},
-                      {"real", l.real()},
-                      {"imag", l.imag()}});
-    }
-  j["points"] = rows;
-  j["crossings"] = crossings_json(s);
+  j["points"] = t["points"]["rows"];
+  j["crossings"] = t["crossings"]["rows"];
   return j.dump(2) + "\n";
 }
 
@@ -71,9 +62,10 @@ int main(int argc, char** argv) {
       "Flutter sweep of an aeroelastic model (docs/aeroelastic.md): p-k on the tabulated GAFs\n"
       "(--method pk, default) or the eigenvalue sweep of the rational state-space model\n"
       "(--method ss). Columns velocity (m/s), branch, freq_hz = |s|/2pi, freq_damped_hz =\n"
-      "|Im s|/2pi, damping = -Re s/|s| (> 0 stable), real, imag (s in 1/s). JSON adds `crossings` "
-      "(flutter / divergence "
-      "points).\n"};
+      "|Im s|/2pi, damping = -Re s/|s| (> 0 stable), real, imag (s in 1/s). Crossings (flutter /\n"
+      "divergence; parameter, value, branch, freq_hz, omega, direction, kind: the schema of\n"
+      "ase-rlocus): JSON `crossings`, CSV FILE_STEM.crossings.csv beside -o FILE (on stdout\n"
+      "after the points, under '# crossings').\n"};
   app.name("ase-flutter");
   tool::setup_app(app, "ase-flutter models/goland_wing/aeroelastic.yaml --sweep velocity=60:5:200");
   std::string model, sweep, method = "pk", format = "csv", output, interpolation;
@@ -130,11 +122,13 @@ int main(int argc, char** argv) {
     }
     const FlutterSweep r = method == "pk" ? pk_flutter(s.structure, s.gaf, cs, pk)
                                           : ss_flutter(s.structure, s.fit, cs);
-    const std::string text = format == "csv" ? to_csv(r) : to_json(r, method, rho);
-    if (output.empty())
-      std::cout << text;
-    else
-      write_text_atomically(output, [&](std::ostream& out) { out << text; });
+    if (format == "csv") {
+      write_result(output, tables(r), OutputFormat::csv, std::cout);
+    } else if (output.empty()) {
+      std::cout << to_json(r, method, rho);
+    } else {
+      write_text_atomically(output, [&](std::ostream& out) { out << to_json(r, method, rho); });
+    }
     if (tool::progress_enabled(quiet))
       for (const FlutterCrossing& c : r.crossings)
         std::cerr << "ase-flutter: " << c.kind << " at " << c.param << " " << format_double(c.value)

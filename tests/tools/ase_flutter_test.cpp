@@ -19,6 +19,19 @@ TEST(AseFlutter, CsvColumnsAndJsonCrossings) {
   ASSERT_EQ(csv.exit_code, 0) << csv.err;
   // freq_hz = |s|/2pi as in every tool, freq_damped_hz = |Im s|/2pi (issue 15).
   EXPECT_EQ(csv.out.rfind("velocity,branch,freq_hz,freq_damped_hz,damping,real,imag\n", 0), 0u);
+  // The crossings in CSV too, in the schema of ase-rlocus: a sidecar beside -o FILE.csv.
+  const auto dir = ase::test::temp_dir();
+  const auto side =
+      run_tool("ase-flutter", goland() + " --sweep velocity=100:10:160 --method ss -q -o " +
+                                  (dir / "vg.csv").string());
+  ASSERT_EQ(side.exit_code, 0) << side.err;
+  EXPECT_EQ(ase::test::read_text(dir / "vg.csv").rfind("velocity,branch,", 0), 0u);
+  const std::string crossings = ase::test::read_text(dir / "vg.crossings.csv");
+  EXPECT_EQ(crossings.rfind("parameter,value,branch,branch_name,freq_hz,omega,direction,kind,", 0),
+            0u)
+      << crossings;
+  EXPECT_NE(crossings.find("\nvelocity,136.8"), std::string::npos) << crossings;
+  EXPECT_NE(crossings.find(",to_unstable,flutter,"), std::string::npos) << crossings;
   for (const std::string method : {"pk", "ss"}) {
     const std::filesystem::path out = ase::test::temp_dir() / "flutter.json";
     const auto r = run_tool("ase-flutter", goland() + " --sweep velocity=100:10:160 --method " +
