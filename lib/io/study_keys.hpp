@@ -1,9 +1,9 @@
 #pragma once
 /// @file
 /// Reading the keys of a study file (YAML, io/yaml_model.hpp load_yaml_tree) shared by the
-/// --study readers of the library (kinds/gust_run.hpp) and of ase-rlocus: a key holds one scalar
-/// or a list of scalars, and each list is a dimension of the grid of cases. Errors name the
-/// file, line, column and key. Header-only on purpose: two small functions.
+/// study readers of the library, kinds/gust_run.hpp and kinds/root_locus_study.hpp: a key holds
+/// one scalar or a list of scalars, and each list is a dimension of the grid of cases. Errors
+/// name the file, line, column and key. Header-only: two small functions.
 
 #include <string>
 #include <vector>
