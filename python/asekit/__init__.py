@@ -36,6 +36,7 @@ __all__ = [
     "PeriodicStateSpace", "load", "load_state_space", "save", "formats", "modes", "freqresp",
     "gust_rms", "lqr", "root_locus", "reduce", "to_abcd", "to_scipy",
     "Modes", "FrequencyResponse", "GustResult", "LqrResult", "RootLocus", "Reduction",
+    "Tables", "root_locus_file", "root_locus_study", "gust", "gust_study", "tune",
 ]
 
 # ---- docstrings of the compiled classes and functions ------------------------------------------
@@ -466,3 +467,89 @@ def to_scipy(model, *, disturbances=True):
         B = _np.hstack([B, model.G])
         D = _np.hstack([D, model.H])
     return scipy.signal.StateSpace(model.A, B, model.C, D)
+
+
+# ---- the tools' library calls: results as tables (core/result_table.hpp) ----------------------
+
+class Tables:
+    """Result of the tools' library calls (:func:`root_locus_file`, :func:`root_locus_study`,
+    :func:`gust`, :func:`gust_study`, :func:`tune`): the same tables ``ase-rlocus``,
+    ``ase-gust`` and ``ase-tune`` write (docs/tools.md, "Result tables").
+
+    ``tables`` maps a table name to a dict of equal-length columns (NumPy float arrays for
+    numeric columns, NaN for a missing value; lists for text), so
+    ``pandas.DataFrame(result.tables["branches"])`` is the table; ``units`` maps the same names
+    to the unit of each column; ``metadata`` holds the inputs and notes; ``to_dict()`` is the
+    main (first) table.
+    """
+
+    def __init__(self, data):
+        self.tool = data["tool"]
+        self.metadata = dict(data["metadata"])
+        self.tables = dict(data["tables"])
+        self.units = dict(data["units"])
+        for k in ("success", "infeasible", "status"):
+            if k in data:
+                setattr(self, k, data[k])
+
+    def to_dict(self):
+        """The main table: a dict of equal-length columns."""
+        return next(iter(self.tables.values())) if self.tables else {}
+
+    def __getitem__(self, name):
+        return self.tables[name]
+
+    def __repr__(self):
+        return "<asekit.Tables of %s: %s>" % (self.tool, ", ".join(self.tables))
+
+
+def root_locus_file(model, sweep, *, feedback="", at="", logarithmic=False, continuation=False,
+                    track=0, threads=0, zeros=True):
+    """The locus ``ase-rlocus MODEL --sweep SWEEP`` computes (kinds/root_locus_study.hpp).
+
+    model: a plant file (any readable format) for a gain sweep ``gain=START:STEP:STOP``, or a
+    model file (``kind: aeroelastic`` or ``rotor``) for an operating-point sweep such as
+    ``V=100:5:200`` with the fixed values in ``at`` (``"altitude=3000"``). feedback: the loop as
+    ``ase-rlocus --feedback`` takes it (``"acc2->force2"``). Returns :class:`Tables` with
+    ``branches``, ``crossings`` and (gain loci) ``zeros``.
+
+    Example::
+
+        >>> r = asekit.root_locus_file("models/goland_wing/aeroelastic.yaml", "V=100:10:180")
+        >>> r.tables["crossings"]["value"]
+    """
+    return Tables(_core._root_locus_file(str(model), sweep, bool(logarithmic), feedback, at,
+                                         bool(continuation), int(track), int(threads),
+                                         bool(zeros)))
+
+
+def root_locus_study(path, *, threads=0):
+    """A root-locus study file (``ase-rlocus --study FILE``): table ``cases``."""
+    return Tables(_core._root_locus_study(str(path), int(threads)))
+
+
+def gust(plant, *, at="", outputs="", gust_input="", exclude_states="", spectrum="vonkarman",
+         scale_length=762.0, sigma=1.0, velocity=0.0, covariance=False, discrete=False,
+         gradients="", u_ref=0.0, altitude=0.0):
+    """What ``ase-gust PLANT`` computes (kinds/gust_run.hpp): continuous turbulence (table
+    ``rms``: rms, abar, n0 per output) or, with ``discrete=True``, 1-cos gusts (tables ``cases``
+    and ``peaks``). A model file is linearized at ``at`` first. velocity 0 takes the plant's
+    operating-point V; notes (a turbulence speed other than V, a gust roll-off) are in
+    ``metadata``."""
+    return Tables(_core._gust_file(str(plant), at, outputs, gust_input, exclude_states, spectrum,
+                                   float(scale_length), float(sigma), float(velocity),
+                                   bool(covariance), bool(discrete), gradients, float(u_ref),
+                                   float(altitude)))
+
+
+def gust_study(path, *, threads=0):
+    """A gust study file (``ase-gust --study FILE``, docs/gust.md): table ``cases``."""
+    return Tables(_core._gust_study(str(path), int(threads)))
+
+
+def tune(path):
+    """Runs a tuning file as ``ase-tune TUNE`` does (control/tuning_spec.hpp) and returns its
+    report tables (plants, signals, poles, parameters, constraints) with ``success``,
+    ``infeasible`` and ``status``; the files the tuning file names (closed loops, history) are
+    written as by the tool."""
+    return Tables(_core._tune_file(str(path)))

@@ -44,5 +44,6 @@ std::string selection_text(const py::handle& obj);
 
 void bind_models(py::module_& m);
 void bind_analysis(py::module_& m);
+void bind_studies(py::module_& m);
 
 }  // namespace asepy

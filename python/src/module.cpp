@@ -236,4 +236,5 @@ PYBIND11_MODULE(_asekit, m) {
   });
   asepy::bind_models(m);
   asepy::bind_analysis(m);
+  asepy::bind_studies(m);
 }

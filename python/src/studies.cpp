@@ -1,0 +1,182 @@
+// The library calls behind ase-rlocus, ase-gust and ase-tune (kinds/root_locus_study.hpp,
+// kinds/gust_run.hpp, control/tuning_spec.hpp): each returns a ResultDocument
+// (core/result_table.hpp), converted here to a dict {"tool", "metadata", "tables"} whose tables
+// are dicts of equal-length columns (NumPy float arrays for numeric columns, lists of str
+// otherwise, NaN for a missing number), so pandas.DataFrame(doc["tables"][NAME]) is the table.
+
+#include <cmath>
+#include <limits>
+
+#include "asekit/control/tuning_solvers.hpp"
+#include "asekit/control/tuning_spec.hpp"
+#include "asekit/core/error.hpp"
+#include "asekit/kinds/gust_run.hpp"
+#include "asekit/kinds/model_kinds.hpp"
+#include "asekit/kinds/root_locus_study.hpp"
+#include "bindings.hpp"
+
+namespace asepy {
+
+namespace {
+
+using namespace pybind11::literals;
+
+bool numeric_column(const ase::ResultTable& t, std::size_t j) {
+  for (const auto& row : t.rows) {
+    const auto& c = row[j];
+    if (std::holds_alternative<std::string>(c) || std::holds_alternative<bool>(c)) return false;
+  }
+  return true;
+}
+
+py::dict table_to_dict(const ase::ResultTable& t) {
+  py::dict columns;
+  for (std::size_t j = 0; j < t.columns.size(); ++j) {
+    if (numeric_column(t, j)) {
+      py::array_t<double> a(static_cast<py::ssize_t>(t.rows.size()));
+      auto v = a.mutable_unchecked<1>();
+      for (std::size_t r = 0; r < t.rows.size(); ++r) {
+        const auto& c = t.rows[r][j];
+        v(static_cast<py::ssize_t>(r)) =
+            std::holds_alternative<double>(c)      ? std::get<double>(c)
+            : std::holds_alternative<long long>(c) ? static_cast<double>(std::get<long long>(c))
+                                                   : std::numeric_limits<double>::quiet_NaN();
+      }
+      columns[py::str(t.columns[j].name)] = a;
+    } else {
+      py::list l;
+      for (const auto& row : t.rows) {
+        const auto& c = row[j];
+        if (const auto* s = std::get_if<std::string>(&c))
+          l.append(*s);
+        else if (const auto* b = std::get_if<bool>(&c))
+          l.append(*b);
+        else if (const auto* d = std::get_if<double>(&c))
+          l.append(*d);
+        else if (const auto* i = std::get_if<long long>(&c))
+          l.append(*i);
+        else
+          l.append(py::none());
+      }
+      columns[py::str(t.columns[j].name)] = l;
+    }
+  }
+  return columns;
+}
+
+py::dict document_to_dict(const ase::ResultDocument& d) {
+  py::dict metadata, tables, units;
+  for (const auto& [k, v] : d.metadata) metadata[py::str(k)] = v;
+  for (const auto& t : d.tables) {
+    tables[py::str(t.name)] = table_to_dict(t);
+    py::dict u;
+    for (const auto& c : t.columns) u[py::str(c.name)] = c.unit;
+    units[py::str(t.name)] = u;
+  }
+  return py::dict("tool"_a = d.tool, "metadata"_a = metadata, "tables"_a = tables,
+                  "units"_a = units);
+}
+
+py::dict root_locus_file(const std::string& model, const std::string& sweep, bool logarithmic,
+                         const std::string& feedback, const std::string& at, bool continuation,
+                         int track, int threads, bool zeros) {
+  ase::RootLocusRequest q;
+  q.model = model;
+  q.sweep = sweep;
+  q.logarithmic = logarithmic;
+  q.feedback = feedback;
+  q.at = at;
+  q.options.continuation = continuation;
+  q.options.track = track;
+  q.options.threads = threads;
+  q.options.zeros = zeros;
+  ase::RootLocusResult r;
+  {
+    py::gil_scoped_release release;
+    r = ase::root_locus(q);
+  }
+  return document_to_dict(r.document);
+}
+
+py::dict root_locus_study_file(const std::string& file, int threads) {
+  ase::RootLocusStudyResult r;
+  {
+    py::gil_scoped_release release;
+    r = ase::root_locus_study(file, threads);
+  }
+  return document_to_dict(r.document);
+}
+
+py::dict gust_file(const std::string& plant, const std::string& at, const std::string& outputs,
+                   const std::string& gust_input, const std::string& exclude_states,
+                   const std::string& spectrum, double scale_length, double sigma,
+                   double velocity, bool covariance, bool discrete, const std::string& gradients,
+                   double u_ref, double altitude) {
+  ase::gust::GustRunSpec s;
+  s.plant = plant;
+  s.at = at;
+  s.plant_options.outputs = outputs;
+  s.plant_options.gust_input = gust_input;
+  s.plant_options.exclude_states = exclude_states;
+  s.spectrum = spectrum;
+  s.scale_length = scale_length;
+  s.sigma = sigma;
+  s.velocity = velocity;
+  s.covariance = covariance;
+  s.discrete = discrete;
+  s.gradients = gradients;
+  s.u_ref = u_ref;
+  s.altitude = altitude;
+  ase::ResultDocument d;
+  {
+    py::gil_scoped_release release;
+    d = ase::gust::run_gust(s);
+  }
+  return document_to_dict(d);
+}
+
+py::dict gust_study_file(const std::string& file, int threads) {
+  ase::ResultDocument d;
+  {
+    py::gil_scoped_release release;
+    d = ase::gust::run_gust_study_file(file, {}, threads);
+  }
+  return document_to_dict(d);
+}
+
+py::dict tune_file(const std::string& file) {
+  ase::ResultDocument d;
+  bool success = false, infeasible = false;
+  std::string status;
+  {
+    py::gil_scoped_release release;
+    const auto study = ase::control::build_tuning_study(ase::control::read_tuning_spec(file),
+                                                        ase::open_relinearizable);
+    const auto r = ase::control::solve(study.problem, study.solver);
+    ase::control::write_tuning_files(study, r);
+    d = ase::control::tuning_report(study, &r);
+    success = r.success;
+    infeasible = r.infeasible;
+    status = r.status;
+  }
+  py::dict out = document_to_dict(d);
+  out["success"] = success;
+  out["infeasible"] = infeasible;
+  out["status"] = status;
+  return out;
+}
+
+}  // namespace
+
+void bind_studies(py::module_& m) {
+  m.def("_root_locus_file", &root_locus_file, "model"_a, "sweep"_a, "logarithmic"_a,
+        "feedback"_a, "at"_a, "continuation"_a, "track"_a, "threads"_a, "zeros"_a);
+  m.def("_root_locus_study", &root_locus_study_file, "file"_a, "threads"_a);
+  m.def("_gust_file", &gust_file, "plant"_a, "at"_a, "outputs"_a, "gust_input"_a,
+        "exclude_states"_a, "spectrum"_a, "scale_length"_a, "sigma"_a, "velocity"_a,
+        "covariance"_a, "discrete"_a, "gradients"_a, "u_ref"_a, "altitude"_a);
+  m.def("_gust_study", &gust_study_file, "file"_a, "threads"_a);
+  m.def("_tune_file", &tune_file, "file"_a);
+}
+
+}  // namespace asepy
