@@ -20,7 +20,7 @@ foreach(_tool_line IN ITEMS
     "ase-reduce|asekit_io;asekit_reduce"
     "ase-trim|asekit_io;asekit_rotor"
     "ase-simulate|asekit_io;asekit_rotor"
-    "ase-linearize|asekit_io;asekit_rotor;asekit_aeroelastic"
+    "ase-linearize|asekit_io;asekit_kinds"
     "ase-flutter|asekit_io;asekit_aeroelastic"
     "ase-dlm|asekit_io;asekit_aero;asekit_panel")
   string(REPLACE "|" ";" _parts "${_tool_line}")

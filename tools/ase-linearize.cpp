@@ -4,14 +4,7 @@
 // orbit, with every signal tagged (frame, blade, derivative order) for ase-periodic.
 #include <iostream>
 
-#include "asekit/aeroelastic/aeroelastic_file.hpp"
-#include "asekit/aeroelastic/flight_parameters.hpp"
-#include "asekit/core/error.hpp"
-#include "asekit/core/linearize.hpp"
-#include "asekit/io/model_file.hpp"
-#include "asekit/rotor/rotor_file.hpp"
-#include "asekit/rotor/rotor_linearization.hpp"
-#include "support/operating_overrides.hpp"
+#include "asekit/kinds/model_linearization.hpp"
 #include "support/tool_main.hpp"
 
 int main(int argc, char** argv) {
@@ -56,65 +49,17 @@ int main(int argc, char** argv) {
                  "file to write (format by extension: .mat, .yaml, .json, ...)")
       ->required();
   return tool::run(app, argc, argv, [&] {
-    if (is_aeroelastic_file(model_path)) {
-      // Aeroelastic plant at the flight condition of the operating-point table
-      // (aeroelastic/flight_parameters.hpp, docs/aeroelastic.md).
-      if (fd || fd_step > 0.0 || !fd_steps.empty())
-        throw InputError(model_path +
-                         ": --finite-differences, --fd-step and --fd-steps apply to rotor models; "
-                         "an aeroelastic plant is assembled linear (docs/aeroelastic.md)");
-      const AeroelasticSetup s = read_aeroelastic_file(model_path);
-      const FlightCondition fc =
-          flight_condition(s, parse_operating_point(at, "--at"), model_path + ": --at");
-      PlantOptions po;
-      po.actuators = !direct;
-      po.loops = !open_loop;
-      StateSpace plant = build_aeroelastic_plant(s, fc, po);
-      plant.operating_point().set_info("source", model_path);
-      write_model(plant, output);
-      std::cout << "ase-linearize: " << s.name << " at V = " << fc.velocity << " "
-                << s.structure.units.velocity << ", rho = " << fc.density << " "
-                << s.structure.units.density << ": " << plant.num_states() << " states, "
-                << plant.num_inputs() << " inputs, " << plant.num_disturbances()
-                << " disturbances, " << plant.num_outputs() << " outputs -> " << output << "\n";
-      return;
-    }
-    if (!is_rotor_file(model_path))
-      throw InputError(model_path +
-                       ": not a model that ase-linearize can linearize (expected a YAML file with "
-                       "'kind: rotor' or 'kind: aeroelastic')");
-    RotorSpec spec = read_rotor_spec(model_path);
-    for (const auto& [k, v] : tool::parse_overrides(at)) apply_override(spec, k, v);
-    if (azimuths > 0) spec.azimuths = azimuths;
-    sample_trim_at_linearization_azimuths(spec);
-    const RotorTrim rt = trim_rotor(spec);
-    for (const auto& w : airfoil_coverage_warnings(rt))
-      std::cerr << "ase-linearize: warning: " << w << "\n";
-    if (!rt.trim.converged) throw NumericalError(model_path + ": " + rt.trim.message);
-    LinearizationOptions lo;
-    lo.finite_differences = fd || fd_step > 0.0 || !fd_steps.empty();
-    if (fd_step > 0.0) lo.relative_step = fd_step;
-    if (!fd_steps.empty()) {
-      // One list of [x; u; w] names, the order of the steps vector.
-      const RotorModel probe(rt.rotor);
-      SignalList variables = probe.states();
-      for (const SignalList* l : {&probe.inputs(), &probe.disturbances()})
-        variables.insert(variables.end(), l->begin(), l->end());
-      lo.steps.assign(variables.size(), 0.0);
-      for (const auto& [name, h] : tool::parse_overrides(fd_steps, "--fd-steps")) {
-        if (!(h > 0.0))
-          throw InputError("--fd-steps: " + name + " = " + std::to_string(h) +
-                           ", expected a positive step");
-        lo.steps[static_cast<size_t>(require_signal(
-            variables, name, "--fd-steps variable (state, input or disturbance)"))] = h;
-      }
-    }
-    const PeriodicStateSpace lin = linearize_trimmed_rotor(spec, rt, lo);
-    write_model(lin, output);
-    std::cout << "ase-linearize: " << spec.name << " trimmed and linearized at " << spec.azimuths
-              << " azimuths: " << lin.reference().num_states() << " states, "
-              << lin.reference().num_inputs() << " inputs, " << lin.reference().num_disturbances()
-              << " disturbances, " << lin.reference().num_outputs() << " outputs -> " << output
-              << "\n";
+    ModelLinearizationOptions o;
+    o.at = at;
+    o.azimuths = azimuths;
+    o.finite_differences = fd;
+    o.relative_step = fd_step;
+    o.steps = fd_steps;
+    o.direct_deflection = direct;
+    o.open_loop = open_loop;
+    const ModelLinearization r = linearize_model_file(model_path, o);
+    for (const auto& w : r.warnings) std::cerr << "ase-linearize: warning: " << w << "\n";
+    write_model(r.model, output);
+    std::cout << "ase-linearize: " << r.summary << " -> " << output << "\n";
   });
 }

@@ -36,7 +36,7 @@ __all__ = [
     "PeriodicStateSpace", "load", "load_state_space", "save", "formats", "modes", "freqresp",
     "gust_rms", "lqr", "root_locus", "reduce", "to_abcd", "to_scipy",
     "Modes", "FrequencyResponse", "GustResult", "LqrResult", "RootLocus", "Reduction",
-    "Tables", "root_locus_file", "root_locus_study", "gust", "gust_study", "tune",
+    "Tables", "root_locus_file", "root_locus_study", "gust", "gust_study", "tune", "linearize",
 ]
 
 # ---- docstrings of the compiled classes and functions ------------------------------------------
@@ -553,3 +553,26 @@ def tune(path):
     ``infeasible`` and ``status``; the files the tuning file names (closed loops, history) are
     written as by the tool."""
     return Tables(_core._tune_file(str(path)))
+
+
+def linearize(path, *, at="", azimuths=0, finite_differences=False, direct_deflection=False,
+              open_loop=False):
+    """The linear model ``ase-linearize PATH --at AT`` writes (kinds/model_linearization.hpp):
+    a :class:`StateSpace` for an aeroelastic model file (the plant at the flight condition of
+    ``at``, e.g. ``"V=137,altitude=3000"``), a :class:`PeriodicStateSpace` for a rotor model
+    file (trimmed, sampled at ``azimuths`` stations). Warnings of the trim (airfoil tables left)
+    are issued as Python warnings.
+
+    Example::
+
+        >>> plant = asekit.linearize("models/goland_wing/aeroelastic.yaml", at="V=120")
+        >>> plant.operating_point["V"]
+        120.0
+    """
+    import warnings as _warnings
+    model, notes, _summary = _core._linearize_file(str(path), at, int(azimuths),
+                                                   bool(finite_differences),
+                                                   bool(direct_deflection), bool(open_loop))
+    for n in notes:
+        _warnings.warn(n)
+    return model

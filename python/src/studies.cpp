@@ -1,5 +1,6 @@
-// The library calls behind ase-rlocus, ase-gust and ase-tune (kinds/root_locus_study.hpp,
-// kinds/gust_run.hpp, control/tuning_spec.hpp): each returns a ResultDocument
+// The library calls behind ase-linearize, ase-rlocus, ase-gust and ase-tune
+// (kinds/model_linearization.hpp, kinds/root_locus_study.hpp, kinds/gust_run.hpp,
+// control/tuning_spec.hpp). Except linearize (a model), each returns a ResultDocument
 // (core/result_table.hpp), converted here to a dict {"tool", "metadata", "tables"} whose tables
 // are dicts of equal-length columns (NumPy float arrays for numeric columns, lists of str
 // otherwise, NaN for a missing number), so pandas.DataFrame(doc["tables"][NAME]) is the table.
@@ -11,6 +12,7 @@
 #include "asekit/control/tuning_spec.hpp"
 #include "asekit/core/error.hpp"
 #include "asekit/kinds/gust_run.hpp"
+#include "asekit/kinds/model_linearization.hpp"
 #include "asekit/kinds/model_kinds.hpp"
 #include "asekit/kinds/root_locus_study.hpp"
 #include "bindings.hpp"
@@ -166,6 +168,26 @@ py::dict tune_file(const std::string& file) {
   return out;
 }
 
+py::tuple linearize_file(const std::string& path, const std::string& at, int azimuths,
+                         bool finite_differences, bool direct_deflection, bool open_loop) {
+  ase::ModelLinearizationOptions o;
+  o.at = at;
+  o.azimuths = azimuths;
+  o.finite_differences = finite_differences;
+  o.direct_deflection = direct_deflection;
+  o.open_loop = open_loop;
+  ase::ModelLinearization r;
+  {
+    py::gil_scoped_release release;
+    r = ase::linearize_model_file(path, o);
+  }
+  py::list warnings;
+  for (const auto& w : r.warnings) warnings.append(w);
+  return py::make_tuple(
+      std::visit([](auto&& m) -> py::object { return py::cast(std::move(m)); }, r.model),
+      warnings, r.summary);
+}
+
 }  // namespace
 
 void bind_studies(py::module_& m) {
@@ -177,6 +199,8 @@ void bind_studies(py::module_& m) {
         "covariance"_a, "discrete"_a, "gradients"_a, "u_ref"_a, "altitude"_a);
   m.def("_gust_study", &gust_study_file, "file"_a, "threads"_a);
   m.def("_tune_file", &tune_file, "file"_a);
+  m.def("_linearize_file", &linearize_file, "path"_a, "at"_a, "azimuths"_a,
+        "finite_differences"_a, "direct_deflection"_a, "open_loop"_a);
 }
 
 }  // namespace asepy

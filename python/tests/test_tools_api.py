@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 import asekit
-from conftest import SOURCE_DIR, TWO_DOF, run_tool_json
+from conftest import SOURCE_DIR, TWO_DOF, run_tool, run_tool_json
 
 GOLAND = SOURCE_DIR / "models" / "goland_wing" / "aeroelastic.yaml"
 
@@ -72,3 +72,18 @@ def test_tune_reports_the_optimum_and_writes_its_files():
 def test_bad_input_is_an_input_error():
     with pytest.raises(asekit.InputError, match="sweep"):
         asekit.root_locus_file(GOLAND, "V=120:-5:150x")
+
+
+def test_linearize_is_the_tool_plant():
+    d = out_dir("linearize")
+    plant = asekit.linearize(GOLAND, at="V=120,altitude=0")
+    run_tool("ase-linearize", GOLAND, "--at", "V=120,altitude=0", "-o", d / "plant.yaml")
+    tool = asekit.load(d / "plant.yaml")
+    np.testing.assert_array_equal(plant.A, tool.A)
+    assert plant.output_names == tool.output_names
+    assert plant.operating_point["V"] == 120.0
+    rotor = asekit.linearize(SOURCE_DIR / "models" / "rotor_flap_hover" / "rotor.yaml",
+                             azimuths=8)
+    assert isinstance(rotor, asekit.PeriodicStateSpace)
+    with pytest.raises(asekit.InputError, match="apply to rotor models"):
+        asekit.linearize(GOLAND, azimuths=8)
