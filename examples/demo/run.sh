@@ -74,9 +74,9 @@ PY
 /usr/bin/python3 - "$out/rotor_trim.json" "$out/rotor_forward_flight_modes.csv" <<'PY'
 import csv, json, sys
 trim = json.load(open(sys.argv[1]))
-assert trim["converged"], trim.get("message")
-for name, t in trim["targets"].items():
-    assert abs(t["residual"]) <= 1e-6 * max(1.0, abs(t["target"])), (name, t)
+assert trim["metadata"]["converged"] == "true", trim["metadata"].get("message")
+for t in trim["tables"]["targets"]["rows"]:
+    assert abs(t["residual"]) <= 1e-6 * max(1.0, abs(t["target"])), t
 rows = list(csv.DictReader(open(sys.argv[2])))
 assert len(rows) == 8, f"expected 8 rotor modes (16 states), got {len(rows)}"
 assert all(float(r["damping"]) > 0 for r in rows), "the trimmed rotor should be stable"

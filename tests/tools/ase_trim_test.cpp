@@ -9,6 +9,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "support/result_json.hpp"
 #include "support/test_support.hpp"
 
 namespace ase {
@@ -26,16 +27,17 @@ TEST(AseTrim, PittPetersReportsTotalInflowAndInflowHarmonics) {
   const auto r = test::run_tool("ase-trim", "--format json " + model.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
-  ASSERT_TRUE(j["converged"].get<bool>());
-  ASSERT_TRUE(j["harmonics"].contains("lambda_0"));
-  ASSERT_TRUE(j["harmonics"].contains("lambda_1c"));
-  ASSERT_TRUE(j["harmonics"].contains("lambda_1s"));
-  const double lambda0 = j["harmonics"]["lambda_0"]["mean"].get<double>();
+  ASSERT_EQ(j["metadata"]["converged"], "true");
+  const auto& h0 = test::table_row(j, "harmonics", "state", "lambda_0");
+  const auto& h1c = test::table_row(j, "harmonics", "state", "lambda_1c");
+  (void)test::table_row(j, "harmonics", "state", "lambda_1s");
+  const double lambda0 = h0["mean"].get<double>();
   EXPECT_GT(lambda0, 0.0);
-  EXPECT_NEAR(j["inflow_ratio"].get<double>(), lambda0, 1e-12);  // hover, no climb: lambda_f = 0
-  EXPECT_NEAR(j["harmonics"]["lambda_1c"]["mean"].get<double>(), 0.0, 1e-9);  // axisymmetric
-  EXPECT_NEAR(j["harmonics"]["lambda_0"]["1c"].get<double>(), 0.0, 1e-10);
-  EXPECT_NEAR(j["harmonics"]["lambda_0"]["1s"].get<double>(), 0.0, 1e-10);
+  EXPECT_NEAR(test::table_row(j, "summary", "quantity", "inflow_ratio")["value"].get<double>(),
+              lambda0, 1e-12);  // hover, no climb: lambda_f = 0
+  EXPECT_NEAR(h1c["mean"].get<double>(), 0.0, 1e-9);  // axisymmetric
+  EXPECT_NEAR(h0["cos1"].get<double>(), 0.0, 1e-10);
+  EXPECT_NEAR(h0["sin1"].get<double>(), 0.0, 1e-10);
 }
 
 // A propulsive trim from a model file: the shaft angle is a trim variable beside the controls,
@@ -56,15 +58,15 @@ TEST(AseTrim, ShaftAngleIsATrimVariableOfAModelFile) {
   const auto r = test::run_tool("ase-trim", "--format json " + model.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
-  ASSERT_TRUE(j["converged"].get<bool>()) << r.out;
-  ASSERT_TRUE(j["trim_variables"].contains("shaft_angle"));
-  const double alpha = j["trim_variables"]["shaft_angle"].get<double>();
-  EXPECT_EQ(j["shaft_angle"].get<double>(), alpha);
+  ASSERT_EQ(j["metadata"]["converged"], "true") << r.out;
+  const double alpha =
+      test::table_row(j, "trim_variables", "variable", "shaft_angle")["value"].get<double>();
+  EXPECT_EQ(test::table_row(j, "summary", "quantity", "shaft_angle")["value"].get<double>(), alpha);
   // Tilted forward, near the force tilt atan(D / W) with the tip-path plane normal to the shaft.
   EXPECT_NEAR(alpha, std::atan(1200.0 / 23000.0), 0.2 * std::atan(1200.0 / 23000.0));
-  for (const auto& [name, v] : j["targets"].items())
+  for (const auto& v : test::table_rows(j, "targets"))
     EXPECT_NEAR(v["residual"].get<double>(), 0.0, 1e-6 * std::max(1.0, v["target"].get<double>()))
-        << name;
+        << v["output"];
 
   // The linearized model carries the trimmed shaft angle in its operating point.
   const auto lin = dir / "propulsive.json";

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "support/result_json.hpp"
 #include "support/test_support.hpp"
 
 namespace ase {
@@ -26,11 +27,11 @@ TEST_P(BundledRotorModel, TrimsLinearizesAndGoesThroughFloquet) {
   const auto trim = test::run_tool("ase-trim", "--format json " + model.string());
   ASSERT_EQ(trim.exit_code, 0) << trim.err;
   const auto t = nlohmann::json::parse(trim.out);
-  ASSERT_TRUE(t["converged"].get<bool>()) << trim.out;
-  for (const auto& [output, v] : t["targets"].items()) {
+  ASSERT_EQ(t["metadata"]["converged"], "true") << trim.out;
+  for (const auto& v : test::table_rows(t, "targets")) {
     const double target = v["target"].get<double>();
     EXPECT_LE(std::abs(v["residual"].get<double>()), 1e-6 * std::max(1.0, std::abs(target)))
-        << name << ": " << output;
+        << name << ": " << v["output"];
   }
 
   const auto lin_file = dir / (name + "_periodic.mat");

@@ -9,6 +9,7 @@
 #include <complex>
 #include <nlohmann/json.hpp>
 
+#include "support/result_json.hpp"
 #include "support/test_support.hpp"
 
 namespace ase {
@@ -20,13 +21,14 @@ TEST(RotorElasticTools, TrimLinearizeAndPeriodic) {
   const auto trim = test::run_tool("ase-trim", "--format json " + model.string());
   ASSERT_EQ(trim.exit_code, 0) << trim.err;
   const auto j = nlohmann::json::parse(trim.out);
-  ASSERT_TRUE(j["converged"].get<bool>());
-  EXPECT_NEAR(j["targets"]["CT"]["value"].get<double>(), 0.005, 1e-8);
-  const double theta0 = j["trim_variables"]["theta0"].get<double>();
+  ASSERT_EQ(j["metadata"]["converged"], "true");
+  EXPECT_NEAR(test::table_row(j, "targets", "output", "CT")["value"].get<double>(), 0.005, 1e-8);
+  const double theta0 =
+      test::table_row(j, "trim_variables", "variable", "theta0")["value"].get<double>();
   EXPECT_GT(theta0, 0.1);
   EXPECT_LT(theta0, 0.3);
-  ASSERT_TRUE(j["harmonics"].contains("flap1_1"));
-  EXPECT_GT(j["harmonics"]["flap1_1"]["mean"].get<double>(), 0.0);  // thrust bends the blades up
+  // thrust bends the blades up
+  EXPECT_GT(test::table_row(j, "harmonics", "state", "flap1_1")["mean"].get<double>(), 0.0);
 
   const auto lin = test::run_tool(
       "ase-linearize", model.string() + " --azimuths 12 -o " + (dir / "p.yaml").string());
