@@ -31,7 +31,7 @@ ase_test_suite(kinds DEPS asekit_kinds asekit_io)
 # Tests that run the built tools and the example scripts; the sanitizer pass of CI turns them off.
 option(ASE_TOOL_TESTS "Test the command-line tools and run the examples" ON)
 if(ASE_TOOL_TESTS)
-  ase_test_suite(tools DEPS asekit_io asekit_periodic asekit_kinds)
+  ase_test_suite(tools DEPS asekit_io asekit_periodic asekit_kinds asekit_reduce)
 endif()
 # Validation against published results, one suite per domain (tests/validation/DOMAIN/).
 ase_test_suite(validation/core DEPS asekit_core asekit_io)

@@ -5,6 +5,7 @@
 
 #include "asekit/core/error.hpp"
 #include "asekit/core/frequency_damping.hpp"
+#include "asekit/io/number_format.hpp"
 
 extern "C" void dgeev_(const char* jobvl, const char* jobvr, const int* n, double* a,
                        const int* lda, double* wr, double* wi, double* vl, const int* ldvl,
@@ -111,6 +112,40 @@ std::string dominant_states_text(const Mode& mode, const SignalList& states) {
             std::to_string(percent) + "%)";
   }
   return text;
+}
+
+ResultTable mode_table(const ModalResult& result, const SignalList& states) {
+  ResultTable t("modes", {{"mode", ""},
+                          {"eigenvalue", "1/s"},
+                          {"real", "1/s"},
+                          {"imag", "1/s"},
+                          {"freq_hz", "Hz"},
+                          {"freq_damped_hz", "Hz"},
+                          {"damping", ""},
+                          {"dominant_states", ""}});
+  for (std::size_t i = 0; i < result.modes.size(); ++i) {
+    const Mode& m = result.modes[i];
+    const std::complex<double> z = m.eigenvalue;
+    std::string text = format_double(z.real());
+    if (z.imag() != 0.0)
+      text += (z.imag() > 0 ? "+" : "-") + format_double(std::abs(z.imag())) + "i";
+    t.add_row({static_cast<long long>(i + 1), text, z.real(), z.imag(), m.frequency_hz,
+               m.damped_frequency_hz, m.damping, dominant_states_text(m, states)});
+  }
+  return t;
+}
+
+ResultDocument modes_document(const StateSpace& sys, const std::string& source,
+                              const ModalOptions& options) {
+  const ModalResult r = modal_analysis(sys, options);
+  if (!r.ok()) throw NumericalError(source + ": " + r.message);
+  ResultDocument doc;
+  doc.tool = "ase-modes";
+  doc.metadata = {{"model", source},
+                  {"states", std::to_string(sys.num_states())},
+                  {"modes", std::to_string(r.modes.size())}};
+  doc.tables.push_back(mode_table(r, sys.states()));
+  return doc;
 }
 
 }  // namespace ase

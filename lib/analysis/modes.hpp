@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "asekit/core/result_table.hpp"
 #include "asekit/core/state_space.hpp"
 
 namespace ase {
@@ -66,5 +67,18 @@ ModalResult modal_analysis(const StateSpace& sys, const ModalOptions& options = 
 /// The dominant states as text, "name (48%); other (31%)" (percent rounded to integers).
 /// @throws DimensionError when a dominant index does not fit `states`.
 std::string dominant_states_text(const Mode& mode, const SignalList& states);
+
+/// The mode table of ase-modes (docs/tools.md "ase-modes"): table "modes" with the columns
+/// mode (1-based), eigenvalue (text, "re+imi"), real, imag (1/s), freq_hz (|lambda|/2pi),
+/// freq_damped_hz (|Im lambda|/2pi), damping (-Re/|lambda|) and dominant_states
+/// (dominant_states_text). Cost O(modes x dominant). @throws DimensionError when a dominant
+/// index does not fit `states`.
+ResultTable mode_table(const ModalResult& result, const SignalList& states);
+
+/// Eigen-analysis of a model as a result document: modal_analysis(sys, options) and its
+/// mode_table, metadata model (`source`), states (count). Cost: one dgeev, O(n^3).
+/// @throws NumericalError naming `source` when the eigen-analysis fails.
+ResultDocument modes_document(const StateSpace& sys, const std::string& source,
+                              const ModalOptions& options = {});
 
 }  // namespace ase

@@ -4,6 +4,7 @@ damping ratios, checked here too)."""
 
 import csv
 import io
+import math
 
 import numpy as np
 import pytest
@@ -36,13 +37,15 @@ def test_modes_match_scipy_eig(two_dof):
 
 def test_modes_identical_to_ase_modes(two_dof):
     r = asekit.modes(two_dof)
-    tool = run_tool_json("ase-modes", TWO_DOF)
-    assert [m["real"] for m in tool["modes"]] == list(r.eigenvalues.real)
-    assert [m["imag"] for m in tool["modes"]] == list(r.eigenvalues.imag)
-    assert [m["freq_hz"] for m in tool["modes"]] == list(r.frequency_hz)
-    assert [m["damping"] for m in tool["modes"]] == list(r.damping)
-    assert [[(d["state"], d["share"]) for d in m["dominant_states"]] for m in tool["modes"]] == \
-        [list(d) for d in r.dominant]
+    rows = run_tool_json("ase-modes", TWO_DOF)["tables"]["modes"]["rows"]
+    assert [m["real"] for m in rows] == list(r.eigenvalues.real)
+    assert [m["imag"] for m in rows] == list(r.eigenvalues.imag)
+    assert [m["freq_hz"] for m in rows] == list(r.frequency_hz)
+    assert [m["damping"] for m in rows] == list(r.damping)
+    # dominant_states is the text of analysis/modes.hpp: "name (48%); ..." (percent rounded).
+    assert [m["dominant_states"] for m in rows] == [
+        "; ".join(f"{name} ({math.floor(100 * share + 0.5)}%)" for name, share in d)
+        for d in r.dominant]
     table = r.to_dict()
     assert list(table) == ["mode", "real", "imag", "freq_hz", "damped_freq_hz", "damping",
                            "dominant_states"]

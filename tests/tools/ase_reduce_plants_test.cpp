@@ -14,6 +14,7 @@
 
 #include "../reduce/reduce_test_models.hpp"
 #include "asekit/io/model_file.hpp"
+#include "reduce_report.hpp"
 #include "support/test_support.hpp"
 
 namespace ase {
@@ -59,7 +60,8 @@ nlohmann::json reduce_json(const std::string& args) {
   const auto r = test::run_tool("ase-reduce", args + " --format json --quiet");
   EXPECT_EQ(r.exit_code, 0) << r.err;
   EXPECT_THAT(r.err, testing::Not(HasSubstr("stable"))) << r.err;
-  return r.exit_code == 0 ? nlohmann::json::parse(r.out) : nlohmann::json::object();
+  return r.exit_code == 0 ? test::flat_reduce_report(nlohmann::json::parse(r.out))
+                          : nlohmann::json::object();
 }
 
 // Past the flutter speed the plant has one unstable pair; balanced truncation and SPA keep it
@@ -110,7 +112,7 @@ TEST(AseReducePlants, GolandSpeedsInOneCommonBasis) {
   }
   const auto j = reduce_json(args + "--common-basis --order 14");
   ASSERT_FALSE(j.empty());
-  EXPECT_TRUE(j.at("common_basis").get<bool>());
+  EXPECT_EQ(j.at("method"), "balanced-common");
   EXPECT_FALSE(j.at("bound_guaranteed").get<bool>());
   EXPECT_EQ(j.at("order"), 14);
   const double bound = j.at("bound");

@@ -3,11 +3,16 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <sstream>
 #include <nlohmann/json.hpp>
 
 #include "../reduce/reduce_test_models.hpp"
 #include "asekit/io/model_file.hpp"
+#include "asekit/io/text_fields.hpp"
+#include "asekit/reduce/reduction_run.hpp"
+#include "reduce_report.hpp"
 #include "support/test_support.hpp"
 
 namespace ase {
@@ -35,7 +40,7 @@ TEST(AseReduce, BalancedJsonHasHsvOrderBoundAndError) {
                                                   quoted(out) + " --format json --freq-csv " +
                                                   quoted(csv) + " --freq-points 50");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const auto j = nlohmann::json::parse(r.out);
+  const auto j = test::flat_reduce_report(nlohmann::json::parse(r.out));
   EXPECT_EQ(j.at("order"), 5);
   EXPECT_EQ(j.at("hsv").size(), 12u);
   const double bound = j.at("bound"), err = j.at("error_hinf");
@@ -56,12 +61,12 @@ TEST(AseReduce, SpaTableAndModalJson) {
   auto r =
       test::run_tool("ase-reduce", quoted(plant) + " --method spa --tol 1e-3 -o " + quoted(out));
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_THAT(r.out, HasSubstr("Hankel singular values"));
-  EXPECT_THAT(r.out, HasSubstr("achieved error ||G - Gr||_inf"));
+  EXPECT_THAT(r.out, HasSubstr("hsv:"));
+  EXPECT_THAT(r.out, HasSubstr("error_hinf"));
   r = test::run_tool("ase-reduce", quoted(plant) + " --method modal --order 2 -o " + quoted(out) +
                                        " --format json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const auto j = nlohmann::json::parse(r.out);
+  const auto j = test::flat_reduce_report(nlohmann::json::parse(r.out));
   EXPECT_TRUE(j.at("bound").is_null());
   EXPECT_TRUE(j.at("error_hinf").is_number());
   int kept = 0;
@@ -111,14 +116,15 @@ TEST(AseReduce, FrequencyLimitedBalancing) {
       test::run_tool("ase-reduce", quoted(plant) + " --method balanced --band 0.1,2 --order 4 -o " +
                                        quoted(out) + " --format json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const auto j = nlohmann::json::parse(r.out);
+  const auto j = test::flat_reduce_report(nlohmann::json::parse(r.out));
   EXPECT_EQ(j.at("method"), "balanced-band");
   EXPECT_TRUE(j.at("bound").is_null());
-  EXPECT_EQ(j.at("band_hz")[1], 2.0);
+  EXPECT_EQ(j.at("band_low_hz"), 0.1);
+  EXPECT_EQ(j.at("band_high_hz"), 2.0);
   EXPECT_EQ(j.at("hsv").size(), 12u);
   EXPECT_TRUE(j.at("error_hinf").is_number());
   r = test::run_tool("ase-reduce", quoted(plant) + " --band 0.1,2 --order 4 -o " + quoted(out));
-  EXPECT_THAT(r.out, HasSubstr("frequency-limited Hankel singular values"));
+  EXPECT_THAT(r.out, HasSubstr("balanced-band"));
   r = test::run_tool("ase-reduce",
                      quoted(plant) + " --method spa --band 0.1,2 --order 4 -o " + quoted(out));
   EXPECT_EQ(r.exit_code, 2);
@@ -137,8 +143,8 @@ TEST(AseReduce, CommonBasisOutputsAndErrors) {
                                             quoted(b) + " --freq-csv " + quoted(csv) +
                                             " --freq-points 10");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_THAT(r.out, HasSubstr("common Hankel singular values"));
-  EXPECT_THAT(r.out, HasSubstr("plant 2"));
+  EXPECT_THAT(r.out, HasSubstr("balanced-common"));
+  EXPECT_THAT(r.out, HasSubstr("hsv:"));
   EXPECT_EQ(read_state_space(a).num_states(), 4);
   EXPECT_EQ(read_state_space(b).states()[3].name, "common4");
   const std::string text = test::read_text(csv);
@@ -158,6 +164,52 @@ TEST(AseReduce, CommonBasisOutputsAndErrors) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_THAT(r.err, HasSubstr("balanced truncation only"));
   EXPECT_FALSE(fs::exists(dir / "c.yaml"));
+}
+
+// The report is reduce/reduction_run.hpp's document: --report FILE.csv writes the summary to
+// FILE.csv and the further tables beside it, columns and values those of the library call.
+TEST(AseReduce, CsvReportIsTheLibraryDocument) {
+  const fs::path dir = test::temp_dir(), plant = plant_file(dir);
+  ReductionRequest q;
+  q.plants = {plant};
+  q.outputs = {dir / "lib.yaml"};
+  q.method = "modal";
+  q.order = 2;
+  const ReductionRun lib = run_reduction(q);
+  const auto r = test::run_tool("ase-reduce", quoted(plant) + " --method modal --order 2 -o " +
+                                                  quoted(dir / "r.yaml") + " --report " +
+                                                  quoted(dir / "rep.csv"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(r.out, "");
+  for (const char* name : {"summary", "modes"}) {
+    const ResultTable& t = lib.document.table(name);
+    const fs::path file = std::string(name) == "summary" ? dir / "rep.csv" : dir / "rep.modes.csv";
+    std::istringstream in(test::read_text(file));
+    std::string line;
+    ASSERT_TRUE(std::getline(in, line)) << file;
+    std::vector<std::string> header, cells;
+    ASSERT_TRUE(split_csv_line(line, header));
+    ASSERT_EQ(header.size(), t.columns.size()) << name;
+    for (std::size_t c = 0; c < header.size(); ++c) EXPECT_EQ(header[c], t.columns[c].name);
+    std::size_t rows = 0;
+    for (; std::getline(in, line); ++rows) {
+      ASSERT_LT(rows, t.rows.size());
+      ASSERT_TRUE(split_csv_line(line, cells));
+      ASSERT_EQ(cells.size(), t.columns.size());
+      for (const char* c : {"error_hinf", "freq_hz", "damping"}) {
+        const auto k = std::find_if(t.columns.begin(), t.columns.end(),
+                                    [&](const TableColumn& col) { return col.name == c; });
+        if (k == t.columns.end()) continue;
+        const auto i = static_cast<std::size_t>(k - t.columns.begin());
+        EXPECT_EQ(std::stod(cells[i]), std::get<double>(t.rows[rows][i])) << name << " " << c;
+      }
+    }
+    EXPECT_EQ(rows, t.rows.size()) << name;
+  }
+  // Modal truncation: no a-priori bound, an achieved error, two of the oscillator-like modes kept.
+  const ResultTable& s = lib.document.table("summary");
+  EXPECT_TRUE(std::holds_alternative<std::monostate>(s.rows[0][s.column("bound")]));
+  EXPECT_EQ(std::get<std::string>(s.rows[0][s.column("method")]), "modal");
 }
 
 }  // namespace

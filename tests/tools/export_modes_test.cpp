@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "asekit/analysis/modes.hpp"
 #include "asekit/core/interconnect.hpp"
 #include "asekit/io/model_file.hpp"
 #include "support/test_support.hpp"
@@ -151,18 +152,37 @@ TEST(AseExportModes, ModesCsvOfTheTwoMassOscillatorMatchesTheAnalyticModes) {
   EXPECT_THAT(rows[2][7], testing::StartsWith("q1"));
 }
 
-TEST(AseExportModes, ModesJsonAndTableAgree) {
+TEST(AseExportModes, ModesJsonAndTableAreTheLibraryModeTable) {
+  // ase-modes writes analysis/modes.hpp's modes_document through the shared writer: the JSON
+  // rows are the library's table, column by column and value by value.
+  const StateSpace sys = as_state_space(read_model(oscillator()), "oscillator");
+  const ResultDocument lib = modes_document(sys, "oscillator");
+  const ResultTable& t = lib.table("modes");
   const auto j = test::run_tool("ase-modes", quoted(oscillator()) + " --format json");
   ASSERT_EQ(j.exit_code, 0) << j.err;
   const auto doc = nlohmann::json::parse(j.out);
-  EXPECT_EQ(doc["states"], 4);
-  ASSERT_EQ(doc["modes"].size(), 2u);
-  EXPECT_NEAR(doc["modes"][1]["freq_hz"].get<double>(), std::sqrt(2.0) / (2 * 3.14159265358979323846), 1e-13);
-  EXPECT_EQ(doc["modes"][0]["dominant_states"][0]["state"], "q2");
-  const auto t = test::run_tool("ase-modes", quoted(oscillator()));
-  ASSERT_EQ(t.exit_code, 0);
-  EXPECT_THAT(t.out, HasSubstr("4 states, 2 modes"));
-  EXPECT_THAT(t.out, HasSubstr("0.225079"));
+  EXPECT_EQ(doc["tool"], "ase-modes");
+  EXPECT_EQ(doc["metadata"]["states"], "4");
+  const auto& cols = doc["tables"]["modes"]["columns"];
+  ASSERT_EQ(cols.size(), t.columns.size());
+  for (std::size_t c = 0; c < t.columns.size(); ++c) {
+    EXPECT_EQ(cols[c]["name"], t.columns[c].name);
+    EXPECT_EQ(cols[c]["unit"], t.columns[c].unit);
+  }
+  const auto& rows = doc["tables"]["modes"]["rows"];
+  ASSERT_EQ(rows.size(), t.rows.size());
+  ASSERT_EQ(rows.size(), 2u);
+  for (std::size_t i = 0; i < t.rows.size(); ++i)
+    for (const char* c : {"real", "imag", "freq_hz", "freq_damped_hz", "damping"})
+      EXPECT_EQ(rows[i][c].get<double>(), std::get<double>(t.rows[i][t.column(c)])) << c;
+  EXPECT_EQ(rows[0]["dominant_states"], std::get<std::string>(t.rows[0][t.column("dominant_states")]));
+  // freq_hz is undamped, |lambda| / 2 pi (docs/tools.md): omega^2 = 2 for mode 2.
+  EXPECT_NEAR(rows[1]["freq_hz"].get<double>(), std::sqrt(2.0) / (2 * 3.14159265358979323846), 1e-13);
+  EXPECT_THAT(rows[0]["dominant_states"].get<std::string>(), testing::StartsWith("q2 ("));
+  const auto tx = test::run_tool("ase-modes", quoted(oscillator()));
+  ASSERT_EQ(tx.exit_code, 0);
+  EXPECT_THAT(tx.out, HasSubstr("freq_damped_hz"));
+  EXPECT_THAT(tx.out, HasSubstr("0.2250790790392766"));
 }
 
 TEST(AseExportModes, ModesOfAnOpenFastFile) {
