@@ -65,7 +65,7 @@ rows = list(csv.DictReader(open(sys.argv[1])))
 assert len(rows) == 16, f"expected 16 modes, got {len(rows)}"
 tower = [float(r["freq_hz"]) for r in rows if "ED_TFA1" in r["dominant_states"] or "ED_TSS1" in r["dominant_states"]]
 assert any(abs(f - 0.324) < 0.01 for f in tower) and any(abs(f - 0.314) < 0.01 for f in tower), tower
-modes = json.load(open(sys.argv[2]))["modes"]
+modes = json.load(open(sys.argv[2]))["tables"]["modes"]["rows"]
 w = [math.sqrt(0.5), math.sqrt(2.0)]
 for m, wi in zip(modes, w):
     assert abs(m["freq_hz"] - wi / (2 * math.pi)) < 1e-12, m

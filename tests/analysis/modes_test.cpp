@@ -123,6 +123,28 @@ TEST(Modes, DominantStatesLimitAndText) {
   EXPECT_THROW(dominant_states_text(r.modes[0], default_signals("s", 1)), DimensionError);
 }
 
+TEST(Modes, ModeTableHasTheSharedVocabulary) {
+  // One table for ase-modes (docs/tools.md): freq_hz undamped, freq_damped_hz |Im|/2pi.
+  const Matrix A = oscillator(2, 0.1);
+  const ModalResult r = modal_analysis(A);
+  const ResultTable t = mode_table(r, default_signals("s", 2));
+  std::vector<std::string> names;
+  for (const auto& c : t.columns) names.push_back(c.name);
+  EXPECT_EQ(names, (std::vector<std::string>{"mode", "eigenvalue", "real", "imag", "freq_hz",
+                                             "freq_damped_hz", "damping", "dominant_states"}));
+  ASSERT_EQ(t.rows.size(), 1u);
+  const double pi = 3.14159265358979323846;
+  EXPECT_NEAR(std::get<double>(t.rows[0][t.column("freq_hz")]), 2 / (2 * pi), 1e-14);
+  EXPECT_NEAR(std::get<double>(t.rows[0][t.column("freq_damped_hz")]),
+              2 * std::sqrt(1 - 0.01) / (2 * pi), 1e-14);
+  EXPECT_NEAR(std::get<double>(t.rows[0][t.column("damping")]), 0.1, 1e-14);
+  EXPECT_EQ(std::get<long long>(t.rows[0][t.column("mode")]), 1);
+  const StateSpace s = StateSpace::without_disturbances(A, Matrix(), Matrix(), Matrix());
+  const ResultDocument d = modes_document(s, "osc");
+  EXPECT_EQ(d.tool, "ase-modes");
+  EXPECT_EQ(d.table("modes").rows.size(), 1u);
+}
+
 TEST(Modes, StateSpaceOverloadAndEmptyModel) {
   const StateSpace s = StateSpace::without_disturbances(oscillator(1, 0.5), Matrix(), Matrix(), Matrix());
   EXPECT_NEAR(modal_analysis(s).modes.at(0).damping, 0.5, 1e-14);
