@@ -38,10 +38,12 @@ int main(int argc, char** argv) {
                  "structure models: fan plot over rotor_speed=START:STEP:STOP (rad/s)");
   app.add_option("--export", export_path,
                  "structure models: write the modal model (modes.mat, .yaml, .json, ...)");
+  ase::tool::add_threads_option(app, out);  // structure models: the fan-plot sweep
   return ase::tool::run(app, argc, argv, [&] {
     if (inputs.size() == 1 && ase::structure::is_structure_file(inputs.front())) {
       beam_run.model = inputs.front();
       beam_run.export_path = export_path;
+      beam_run.threads = out.threads;
       if (*speed_opt) beam_run.rotor_speed = rotor_speed;
       auto r = ase::structure::structural_modes(beam_run);
       r.document.tool = "ase-modes";
