@@ -173,7 +173,8 @@ class Modes(_Result):
     ``damping`` (-Re/|lambda|), ``participation`` (modes x states), ``dominant`` (per mode a
     list of (state name, share)), ``dominant_states`` (text as in ase-modes), ``state_names``,
     ``right_vectors`` (states x modes, with ``eigenvectors=True``).
-    ``to_dict()`` has the columns of ``ase-modes --format csv``.
+    ``to_dict()`` has the columns of ``ase-modes --format csv`` (docs/tools.md) but the text
+    ``eigenvalue``.
     """
 
     _fields = ("eigenvalues", "frequency_hz", "damped_frequency_hz", "damping", "participation",
@@ -186,7 +187,7 @@ class Modes(_Result):
         n = len(self.eigenvalues)
         return {"mode": _np.arange(1, n + 1), "real": self.eigenvalues.real.copy(),
                 "imag": self.eigenvalues.imag.copy(), "freq_hz": self.frequency_hz,
-                "damped_freq_hz": self.damped_frequency_hz, "damping": self.damping,
+                "freq_damped_hz": self.damped_frequency_hz, "damping": self.damping,
                 "dominant_states": list(self.dominant_states)}
 
 

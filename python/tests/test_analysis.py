@@ -47,7 +47,7 @@ def test_modes_identical_to_ase_modes(two_dof):
         "; ".join(f"{name} ({math.floor(100 * share + 0.5)}%)" for name, share in d)
         for d in r.dominant]
     table = r.to_dict()
-    assert list(table) == ["mode", "real", "imag", "freq_hz", "damped_freq_hz", "damping",
+    assert list(table) == ["mode", "real", "imag", "freq_hz", "freq_damped_hz", "damping",
                            "dominant_states"]
     assert len({len(v) for v in table.values()}) == 1
 
