@@ -20,11 +20,13 @@ int main(int argc, char** argv) {
       "freq_damped_hz = |Im lambda|/2pi, damping = -Re/|lambda|, dominant_states.\n"
       "A structure model file gives the table of ase-beam (docs/structure.md).\n"};
   app.name("ase-modes");
-  ase::tool::setup_app(app, "ase-modes models/two_dof_oscillator/two_dof_oscillator.yaml --format csv -o modes.csv");
+  ase::tool::setup_app(
+      app, "ase-modes models/two_dof_oscillator/two_dof_oscillator.yaml --format csv -o modes.csv");
   std::vector<std::string> inputs;
   ase::tool::OutputOptions out;
   ase::ModalOptions options;
-  app.add_option("IN", inputs, "model file (any readable format, see ase-export --help)")->required();
+  app.add_option("IN", inputs, "model file (any readable format, see ase-export --help)")
+      ->required();
   ase::tool::add_output_options(app, out, "the mode table");
   app.add_option("--dominant", options.max_dominant, "dominant states listed per mode (default 3)")
       ->check(CLI::Range(1, 1000));
@@ -56,9 +58,11 @@ int main(int argc, char** argv) {
       throw ase::InputError("--sweep, --export and --rotor-speed apply to structure models only; " +
                             inputs.front() + " is not one (no top-level 'structure:' key)");
     std::vector<std::filesystem::path> paths(inputs.begin(), inputs.end());
-    const std::string source = inputs.size() == 1 ? inputs.front() : inputs.front() + " (+" +
-                               std::to_string(inputs.size() - 1) + " files)";
+    const std::string source =
+        inputs.size() == 1 ? inputs.front()
+                           : inputs.front() + " (+" + std::to_string(inputs.size() - 1) + " files)";
     const ase::StateSpace sys = ase::as_state_space(ase::read_models(paths), source);
-    ase::tool::write_output(out, ase::modes_document(sys, source, options), ase::OutputFormat::text);
+    ase::tool::write_output(out, ase::modes_document(sys, source, options),
+                            ase::OutputFormat::text);
   });
 }

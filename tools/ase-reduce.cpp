@@ -80,7 +80,8 @@ int main(int argc, char** argv) {
   app.add_option("--disturbances", q.disturbances,
                  "disturbances to keep (names/globs; default all)");
   app.add_option("--freq-csv", freq_csv, "write sigma_max of G, Gr and G-Gr on a log grid (CSV)");
-  app.add_option("--freq-range", q.frequency_range_hz, "F0,F1 in Hz for --freq-csv (default 0.01,100)")
+  app.add_option("--freq-range", q.frequency_range_hz,
+                 "F0,F1 in Hz for --freq-csv (default 0.01,100)")
       ->expected(2)
       ->delimiter(',');
   app.add_option("--freq-points", q.frequency_points, "points of --freq-csv (default 200)")

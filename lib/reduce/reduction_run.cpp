@@ -206,11 +206,14 @@ ReductionRun single(const Request& q) {
     if (!so)
       throw InputError(plant + ": --dofs (quasi-static reduction) needs a second-order model");
     if (q.method != "residualize")
-      throw InputError("--dofs: quasi-static reduction is --method residualize (found " +
-                       q.method + ")");
+      throw InputError("--dofs: quasi-static reduction is --method residualize (found " + q.method +
+                       ")");
     const SecondOrderModel r = quasi_static_reduce(*so, q.dofs);
     write_model(AnyModel(r), q.outputs.front());
-    std::vector<TableCell> row{1LL, plant, q.outputs.front().string(), std::string("quasi-static"),
+    std::vector<TableCell> row{1LL,
+                               plant,
+                               q.outputs.front().string(),
+                               std::string("quasi-static"),
                                static_cast<long long>(so->num_dofs()),
                                static_cast<long long>(r.num_dofs())};
     row.resize(s.columns.size());
@@ -246,12 +249,14 @@ ReductionRun single(const Request& q) {
   row.resize(s.columns.size());
   s.add_row(std::move(row));
   if (band)
-    out.document.metadata.emplace_back("hsv", "frequency-limited Hankel singular values of the "
-                                              "stable part (Gawronski-Juang)");
+    out.document.metadata.emplace_back("hsv",
+                                       "frequency-limited Hankel singular values of the "
+                                       "stable part (Gawronski-Juang)");
   else if (r.hsv.size() > 0)
     out.document.metadata.emplace_back("hsv", "Hankel singular values of the stable part");
   out.document.tables.push_back(std::move(s));
-  if (r.hsv.size() > 0) out.document.tables.push_back(hsv_table(r.hsv, r.model.num_states() - r.num_unstable));
+  if (r.hsv.size() > 0)
+    out.document.tables.push_back(hsv_table(r.hsv, r.model.num_states() - r.num_unstable));
   if (!r.modes.empty()) {
     ResultTable t("modes", {{"mode", ""},
                             {"kept", ""},

@@ -32,7 +32,7 @@ struct ReductionRequest {
   std::string states;                          ///< residualize: state patterns
   std::string dofs;                            ///< residualize a second-order model: DOFs
   std::string inputs, outputs_kept, disturbances;  ///< signal patterns (empty: all)
-  bool compute_error = true;                   ///< H-infinity error (AB13DD, O(n^3) per step)
+  bool compute_error = true;                       ///< H-infinity error (AB13DD, O(n^3) per step)
   /// Frequency comparison sigma_max(G), sigma_max(Gr), sigma_max(G - Gr) on `frequency_points`
   /// log-spaced frequencies from frequency_range_hz[0] to [1]; none when false.
   bool frequency_response = false;

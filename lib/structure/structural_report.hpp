@@ -14,13 +14,13 @@
 namespace ase::structure {
 
 struct StructuralRun {
-  std::filesystem::path model;       ///< YAML structure model
-  std::string sweep;                 ///< "rotor_speed=START:STEP:STOP" or empty
-  std::optional<double> rotor_speed; ///< overrides the file's rotation speed (rad/s)
-  std::optional<int> count;          ///< modes (branches); default from the file's modes: block
-  std::string method = "auto";       ///< auto, dense or sparse
-  std::filesystem::path export_path; ///< modal model file (extension picks the format)
-  int threads = 0;                   ///< sweep threads (0 = all cores)
+  std::filesystem::path model;        ///< YAML structure model
+  std::string sweep;                  ///< "rotor_speed=START:STEP:STOP" or empty
+  std::optional<double> rotor_speed;  ///< overrides the file's rotation speed (rad/s)
+  std::optional<int> count;           ///< modes (branches); default from the file's modes: block
+  std::string method = "auto";        ///< auto, dense or sparse
+  std::filesystem::path export_path;  ///< modal model file (extension picks the format)
+  int threads = 0;                    ///< sweep threads (0 = all cores)
 };
 
 struct StructuralModes {
