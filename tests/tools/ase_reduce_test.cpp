@@ -212,5 +212,23 @@ TEST(AseReduce, CsvReportIsTheLibraryDocument) {
   EXPECT_EQ(std::get<std::string>(s.rows[0][s.column("method")]), "modal");
 }
 
+// --dofs on a second-order model: CAMRAD's quasi-static reduction, its row in the summary.
+TEST(AseReduce, QuasiStaticSummaryRow) {
+  const fs::path dir = test::temp_dir(), out = dir / "qs.yaml";
+  const fs::path osc = test::source_dir() / "models/two_dof_oscillator/two_dof_oscillator.yaml";
+  const auto r = test::run_tool("ase-reduce", quoted(osc) + " --method residualize --dofs q2 -o " +
+                                                  quoted(out) + " --format json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = test::flat_reduce_report(nlohmann::json::parse(r.out));
+  EXPECT_EQ(j.at("method"), "quasi-static");
+  EXPECT_EQ(j.at("original_order"), 2);
+  EXPECT_EQ(j.at("order"), 1);
+  EXPECT_TRUE(j.at("error_hinf").is_null());
+  const AnyModel m = read_model(out);
+  const auto& so = std::get<SecondOrderModel>(m);
+  EXPECT_EQ(so.num_dofs(), 1);
+  EXPECT_EQ(so.dofs[0].name, "q1");
+}
+
 }  // namespace
 }  // namespace ase
