@@ -4,86 +4,91 @@
 #include <cmath>
 #include <iomanip>
 #include <numbers>
+#include <optional>
 #include <sstream>
 
 #include "asekit/core/error.hpp"
 #include "asekit/io/number_format.hpp"
-#include "asekit/io/yaml_model.hpp"
+#include "asekit/io/document.hpp"
 #include "asekit/structure/beam_file.hpp"
 
 namespace ase {
 
 namespace fs = std::filesystem;
-using json = nlohmann::json;
 
 namespace {
 
+// Access by JSON pointer to a rotor file read with io/document.hpp: every error is the one
+// message format "file:line:col: key '/a/b': ...".
 struct Reader {
-  const YamlTree& t;
-  fs::path file;
+  Document doc;
 
-  [[noreturn]] void fail(const std::string& pointer, const std::string& what) const {
-    const std::string where = t.locate(pointer);
-    throw InputError(file.string() + ": " + (where.empty() ? "" : where + ": ") + "'" +
-                     (pointer.empty() ? std::string("top level") : pointer.substr(1)) +
-                     "': " + what);
+  // The node at `pointer` ("" = the top level); nullopt when a step is missing or null.
+  std::optional<Node> find(const std::string& pointer) const {
+    Node n = doc.root();
+    std::size_t pos = 1;
+    while (pos <= pointer.size() && !pointer.empty()) {
+      const std::size_t end = std::min(pointer.find('/', pos), pointer.size());
+      const std::string step = pointer.substr(pos, end - pos);
+      pos = end + 1;
+      if (n.is_list()) {
+        const bool digits =
+            !step.empty() && step.find_first_not_of("0123456789") == std::string::npos;
+        if (!digits || std::stoul(step) >= n.size()) return std::nullopt;
+        n = n[static_cast<std::size_t>(std::stoul(step))];
+      } else if (n.is_mapping()) {
+        n = n[std::string_view(step)];
+      } else {
+        return std::nullopt;
+      }
+    }
+    if (!n.exists()) return std::nullopt;
+    return n;
   }
-  const json* find(const std::string& pointer) const {
-    const json::json_pointer p(pointer);
-    return t.tree.contains(p) ? &t.tree.at(p) : nullptr;
+  // The node at `pointer`, or the deepest enclosing node that exists (for messages).
+  Node near(std::string pointer) const {
+    while (true) {
+      if (auto n = find(pointer)) return *n;
+      if (pointer.empty()) return doc.root();
+      pointer = pointer.substr(0, pointer.rfind('/'));
+    }
+  }
+  [[noreturn]] void fail(const std::string& pointer, const std::string& what) const {
+    const Node n = near(pointer);
+    if (n.pointer() == pointer) n.fail(what);
+    n.fail("key '" + pointer.substr(n.pointer().size() + 1) + "': " + what);
   }
   double number(const std::string& pointer, double fallback) const {
-    const json* n = find(pointer);
-    if (!n) return fallback;
-    double v;
-    if (!n->is_string() || !parse_double(n->get<std::string>(), v) || !std::isfinite(v))
-      fail(pointer, "found " + n->dump() + ", expected a number");
-    return v;
+    const auto n = find(pointer);
+    return n ? n->number() : fallback;
   }
   int integer(const std::string& pointer, int fallback) const {
-    const double v = number(pointer, fallback);
-    if (v != std::floor(v))
-      fail(pointer, "found " + format_double(v) + ", expected a whole number");
-    return static_cast<int>(v);
+    const auto n = find(pointer);
+    return n ? n->integer() : fallback;
   }
   std::string text(const std::string& pointer, const std::string& fallback) const {
-    const json* n = find(pointer);
-    if (!n) return fallback;
-    if (!n->is_string()) fail(pointer, "found " + n->dump() + ", expected text");
-    return n->get<std::string>();
+    const auto n = find(pointer);
+    return n ? n->text() : fallback;
   }
   bool boolean(const std::string& pointer, bool fallback) const {
-    const std::string s = text(pointer, fallback ? "true" : "false");
-    if (s == "true" || s == "yes") return true;
-    if (s == "false" || s == "no") return false;
-    fail(pointer, "found '" + s + "', expected true or false");
+    const auto n = find(pointer);
+    return n ? n->boolean() : fallback;
   }
 };
 
 void check_keys(const Reader& r, const std::string& pointer,
                 const std::vector<std::string>& known) {
-  const json* n = r.find(pointer);
+  const auto n = r.find(pointer);
   if (!n) return;
-  if (!n->is_object()) r.fail(pointer, "expected a mapping");
-  for (const auto& [k, v] : n->items()) {
-    (void)v;
-    bool ok = false;
-    for (const auto& name : known) ok = ok || name == k;
-    if (!ok) {
-      std::string list;
-      for (const auto& name : known) list += (list.empty() ? "" : ", ") + name;
-      r.fail(pointer + "/" + k, "unknown key; expected one of " + list);
-    }
-  }
+  if (!n->is_mapping()) n->fail_expected("a mapping");
+  n->keys(known);
 }
 
 std::vector<double> number_list(const Reader& r, const std::string& ptr) {
-  const json* v = r.find(ptr);
-  if (!v || !v->is_array() || v->empty()) r.fail(ptr, "expected a non-empty list of numbers");
-  std::vector<double> out;
-  for (size_t i = 0; i < v->size(); ++i)
-    out.push_back(r.number(ptr + "/" + std::to_string(i), 0.0));
-  return out;
+  const auto v = r.find(ptr);
+  if (!v) r.fail(ptr, "found nothing, expected a non-empty list of numbers");
+  if (!v->is_list() || v->size() == 0) v->fail_expected("a non-empty list of numbers");
+  return v->numbers();
 }
 
 // rotor.airfoil: alpha_deg [n], mach [m] (optional, default [0]), cl/cd/cm: m rows of n values
@@ -97,9 +102,10 @@ AirfoilTable read_airfoil(const Reader& r, const std::string& ptr) {
              cols = static_cast<Eigen::Index>(a.alpha.size());
   auto table = [&](const std::string& key) {
     const std::string p = ptr + "/" + key;
-    const json* v = r.find(p);
-    if (!v || !v->is_array()) r.fail(p, "expected a list of rows, one per Mach number");
-    const bool flat = !v->empty() && !(*v)[0].is_array();
+    const auto v = r.find(p);
+    if (!v) r.fail(p, "found nothing, expected a list of rows, one per Mach number");
+    if (!v->is_list()) v->fail_expected("a list of rows, one per Mach number");
+    const bool flat = v->size() > 0 && !(*v)[std::size_t{0}].is_list();
     if ((flat ? 1 : static_cast<Eigen::Index>(v->size())) != rows)
       r.fail(p, "found " + std::to_string(flat ? 1 : v->size()) +
                     " rows, expected one per Mach number (" + std::to_string(rows) + ")");
@@ -138,7 +144,7 @@ void read_elastic_blades(const Reader& r, RotorParameters& p) {
   if (beam.empty())
     r.fail(ptr + "/beam",
            "missing; expected the beam model file (kind structure, docs/structure.md)");
-  const fs::path file = fs::path(beam).is_absolute() ? fs::path(beam) : r.file.parent_path() / beam;
+  const fs::path file = fs::path(beam).is_absolute() ? fs::path(beam) : r.doc.path().parent_path() / beam;
   if (!fs::exists(file)) r.fail(ptr + "/beam", "file '" + file.string() + "' not found");
   auto spec = std::make_shared<ElasticBladeSpec>();
   spec->beam = std::make_shared<const structure::BeamModel>(structure::read_beam_file(file).beam);
@@ -224,15 +230,14 @@ std::vector<std::string> airfoil_coverage_warnings(const RotorTrim& rt, int max_
 bool is_rotor_file(const fs::path& path) {
   const auto ext = path.extension().string();
   if (ext != ".yaml" && ext != ".yml") return false;
-  const YamlTree t = load_yaml_tree(path);
-  return t.tree.is_object() && t.tree.contains("kind") && t.tree["kind"] == "rotor";
+  const Node root = Document::load(path).root();
+  return root.is_mapping() && root["kind"].is_scalar() && root["kind"].text() == "rotor";
 }
 
 RotorSpec read_rotor_spec(const fs::path& path) {
-  const YamlTree t = load_yaml_tree(path);
-  const Reader r{t, path};
-  if (!t.tree.is_object() || r.text("/kind", "") != "rotor")
-    r.fail("/kind", "expected 'kind: rotor'");
+  const Reader r{Document::load(path)};
+  if (!r.doc.root().is_mapping()) r.doc.root().fail_expected("a mapping with 'kind: rotor'");
+  r.doc.require_kind("rotor", "a rotor model");
   check_keys(r, "",
              {"asekit", "kind", "name", "description", "rotor", "operating_point", "controls",
               "trim", "linearize"});
@@ -400,8 +405,8 @@ RotorSpec read_rotor_spec(const fs::path& path) {
   if (p.individual_pitch)
     for (int b = 1; b <= p.num_blades; ++b)
       s.controls(first_pitch + b - 1) = r.number("/controls/pitch_" + std::to_string(b), 0.0);
-  if (const json* v = r.find("/trim/variables")) {
-    if (!v->is_array()) r.fail("/trim/variables", "expected a list of input names");
+  if (const auto v = r.find("/trim/variables")) {
+    if (!v->is_list()) v->fail_expected("a list of input names");
     for (size_t i = 0; i < v->size(); ++i)
       s.trim_variables.push_back(r.text("/trim/variables/" + std::to_string(i), ""));
     for (size_t i = 0; i < v->size(); ++i)
@@ -411,12 +416,13 @@ RotorSpec read_rotor_spec(const fs::path& path) {
                    "': with the rotor-speed DOF it is set by the torque balance "
                    "(the rotor azimuth held periodic); list only the other trim variables");
   }
-  if (const json* v = r.find("/trim/targets")) {
-    if (!v->is_object()) r.fail("/trim/targets", "expected a mapping output: value");
-    for (const auto& [k, val] : v->items()) {
-      (void)val;
-      s.trim_targets.push_back({k, r.number("/trim/targets/" + k, 0.0)});
-    }
+  if (const auto v = r.find("/trim/targets")) {
+    if (!v->is_mapping()) v->fail_expected("a mapping output: value");
+    // In name order, as the reader before io/document.hpp gave them (numbers unchanged).
+    std::vector<std::pair<std::string, Node>> targets = v->entries();
+    std::stable_sort(targets.begin(), targets.end(),
+                     [](const auto& x, const auto& y) { return x.first < y.first; });
+    for (const auto& [k, val] : targets) s.trim_targets.push_back({k, val.number()});
   }
   s.trim_options.steps_per_rev = r.integer("/trim/steps_per_rev", s.trim_options.steps_per_rev);
   s.trim_options.max_iterations = r.integer("/trim/max_iterations", s.trim_options.max_iterations);

@@ -198,7 +198,7 @@ TEST(BeamFile, ReadsBundledModelAndReportsErrorsWithLine) {
           read_beam_file(p);
         } catch (const InputError& e) {
           EXPECT_THAT(e.what(), HasSubstr("root"));
-          EXPECT_THAT(e.what(), HasSubstr("line"));
+          EXPECT_THAT(e.what(), HasSubstr("bad.yaml:2:3: key '/structure/root': found nothing"));
           throw;
         }
       },
@@ -212,13 +212,49 @@ TEST(BeamFile, ReadsBundledModelAndReportsErrorsWithLine) {
         try {
           read_beam_file(p);
         } catch (const InputError& e) {
-          EXPECT_THAT(e.what(), HasSubstr("line 2"));
-          EXPECT_THAT(e.what(), HasSubstr("'ten'"));
+          EXPECT_THAT(e.what(), HasSubstr("bad.yaml:2:11: key '/structure/length'"));
+          EXPECT_THAT(e.what(), HasSubstr("found 'ten', expected a number"));
           throw;
         }
       },
       InputError);
   EXPECT_TRUE(is_structure_file(test::source_dir() / "models/uniform_blade/uniform_blade.yaml"));
+}
+
+// Every mapping of a beam file rejects an unknown key, naming the file, line, key and the
+// allowed keys (io/document.hpp message format).
+TEST(BeamFile, MisspelledKeyIsAnErrorListingTheAllowedKeys) {
+  const auto dir = test::temp_dir();
+  const auto p = dir / "typo.yaml";
+  const auto message = [&](const std::string& text) {
+    std::ofstream(p) << text;
+    try {
+      read_beam_file(p);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const std::string base =
+      "structure:\n  length: 10\n  root: clamped\n  properties:\n    mass: 1\n"
+      "    ei_flap: 1\n    ei_lag: 1\n    gj: 1\n    ea: 1\n    mass_radius_y: 0.1\n";
+  EXPECT_EQ(message(base), "no error");
+  std::string m = message(base + "  elemnts: 20\n");
+  EXPECT_THAT(m, HasSubstr("typo.yaml:11:3: key '/structure/elemnts'"));
+  EXPECT_THAT(m, HasSubstr("expected one of"));
+  EXPECT_THAT(m, HasSubstr("elements"));
+  EXPECT_THAT(m, HasSubstr("point_masses"));
+  m = message(base + "  rotation: {speed: 10, hub_raduis: 1}\n");
+  EXPECT_THAT(m, HasSubstr("typo.yaml:11:"));
+  EXPECT_THAT(m, HasSubstr("key '/structure/rotation/hub_raduis'"));
+  EXPECT_THAT(m, HasSubstr("hub_radius"));
+  m = message(base + "  point_masses:\n    - {x: 5, mas: 2}\n");
+  EXPECT_THAT(m, HasSubstr("typo.yaml:12:"));
+  EXPECT_THAT(m, HasSubstr("key '/structure/point_masses/0/mas'"));
+  EXPECT_THAT(m, HasSubstr("inertia"));
+  m = message("strucure:\n  length: 10\n");
+  EXPECT_THAT(m, HasSubstr("typo.yaml:1:1: key '/strucure'"));
+  EXPECT_THAT(m, HasSubstr("kind or structure"));
 }
 
 TEST(ExternalMatrices, MatrixMarketModalReduction) {
