@@ -119,9 +119,10 @@ TEST(ElasticBladeRotor, ModelFileErrorsNameTheKey) {
   write(dir / "missing.yaml", head + "  blades: {elastic: {beam: nothere.yaml}}\n");
   EXPECT_NE(error_of(dir / "missing.yaml").find("nothere.yaml' not found"), std::string::npos);
   write(dir / "key.yaml", head + "  blades: {elastic: {beam: blade.yaml, torsion_modes: 1}}\n");
-  EXPECT_NE(
-      error_of(dir / "key.yaml").find("unknown key; expected one of beam, flap_modes, lag_modes"),
-      std::string::npos)
+  EXPECT_NE(error_of(dir / "key.yaml")
+                .find("key.yaml:5:40: key '/rotor/blades/elastic/torsion_modes': found an "
+                      "unknown key, expected one of beam, flap_modes or lag_modes"),
+            std::string::npos)
       << error_of(dir / "key.yaml");
   write(dir / "count.yaml", head + "  blades: {elastic: {beam: blade.yaml, flap_modes: -1}}\n");
   EXPECT_NE(error_of(dir / "count.yaml").find("flap_modes': found -1, expected >= 0"),
@@ -133,6 +134,31 @@ TEST(ElasticBladeRotor, ModelFileErrorsNameTheKey) {
   EXPECT_NE(error_of(dir / "many.yaml").find("lag modes found, 9 asked for (lag_modes)"),
             std::string::npos)
       << error_of(dir / "many.yaml");
+}
+
+// A misspelled key anywhere in a rotor file is an error naming the file, line, column and key
+// and listing the allowed keys (io/document.hpp message format).
+TEST(RotorFile, MisspelledKeyNamesFileLineKeyAndAllowedKeys) {
+  const auto dir = test::temp_dir();
+  write(dir / "typo.yaml",
+        "kind: rotor\nrotor:\n  num_blades: 3\n  radius: 5\n  hinge_ofset: 0.5\n");
+  std::string e = error_of(dir / "typo.yaml");
+  EXPECT_NE(e.find("typo.yaml:5:3: key '/rotor/hinge_ofset': found an unknown key, expected one "
+                   "of num_blades"),
+            std::string::npos)
+      << e;
+  EXPECT_NE(e.find("hinge_offset"), std::string::npos) << e;
+  write(dir / "top.yaml", "kind: rotor\nrotor:\n  num_blades: 3\n  radius: 5\noperating_pont: {}\n");
+  e = error_of(dir / "top.yaml");
+  EXPECT_NE(e.find("top.yaml:5:1: key '/operating_pont': found an unknown key, expected one of"),
+            std::string::npos)
+      << e;
+  EXPECT_NE(e.find("operating_point"), std::string::npos) << e;
+  write(dir / "kind.yaml", "kind: structure\nrotor:\n  num_blades: 3\n");
+  e = error_of(dir / "kind.yaml");
+  EXPECT_NE(e.find("kind.yaml:1:7: key '/kind': found 'structure', expected rotor"),
+            std::string::npos)
+      << e;
 }
 
 TEST(ElasticBladeRotor, ShaftTiltAndRotorSpeedDofsAreRefused) {
