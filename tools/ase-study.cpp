@@ -7,9 +7,9 @@
 #include "asekit/analysis/gust_plant.hpp"
 #include "asekit/analysis/gust_rms.hpp"
 #include "asekit/core/error.hpp"
+#include "asekit/io/document.hpp"
 #include "asekit/io/model_file.hpp"
 #include "asekit/io/number_format.hpp"
-#include "asekit/io/yaml_model.hpp"
 #include "asekit/study/case_file.hpp"
 #include "asekit/study/executor.hpp"
 #include "support/tool_main.hpp"
@@ -17,9 +17,7 @@
 namespace {
 using namespace ase;
 using namespace ase::gust;
-using json = nlohmann::json;
 
-std::string text(const json& v) { return v.is_string() ? v.get<std::string>() : v.dump(); }
 std::string num(double v) {
   return std::isfinite(v) ? format_double(v) : std::isnan(v) ? "nan" : v > 0 ? "inf" : "-inf";
 }
@@ -60,28 +58,30 @@ int main(int argc, char** argv) {
     if (!shard.empty() && std::sscanf(shard.c_str(), "%d/%d", &o.shard, &o.shards) != 2)
       throw InputError("--shard '" + shard + "': expected K/N, e.g. 2/8");
     const std::filesystem::path file = study;
-    const YamlTree y = load_yaml_tree(file);
-    const std::string f = file.string();
-    if (!y.tree.is_object()) throw InputError(f + ": expected a mapping of study keys");
-    const std::string kind = y.tree.value("kind", std::string("gust_rms"));
+    const Node top = Document::load(file).root();
+    if (!top.is_mapping()) top.fail_expected("a mapping of study keys (docs/studies.md)");
+    top.keys({"asekit", "kind", "model", "outputs", "gust_input", "exclude_states", "method",
+              "cases"});
+    if (top.has("asekit")) top["asekit"].integer(1, 1);  // the schema version
+    const std::string kind = top["kind"].text_or("gust_rms");
     if (kind != "gust_rms")
-      throw InputError(f + ": " + y.locate("/kind") + ": unknown case kind '" + kind +
+      top["kind"].fail("unknown case kind '" + kind +
                        "' (expected gust_rms; other kinds are not done yet)");
-    if (!y.tree.contains("model")) throw InputError(f + ": no 'model' given");
-    const CaseTable cases = read_study_cases(y, file);
+    if (!top.has("model")) top["model"].fail_expected("the model file of the study");
+    const CaseTable cases = read_study_cases(top["cases"]);
     const std::vector<std::string> known{"spectrum", "scale_length", "sigma", "velocity"};
     for (const auto& n : cases.names)
       if (std::find(known.begin(), known.end(), n) == known.end())
-        throw InputError(f + ": parameter '" + n +
-                         "' is not one of gust_rms (spectrum, scale_length, sigma, velocity)");
-    const StateSpace sys = read_state_space(file.parent_path() / text(y.tree["model"]));
+        top["cases"].fail("parameter '" + n +
+                          "' is not one of gust_rms (spectrum, scale_length, sigma, velocity)");
+    const StateSpace sys = read_state_space(top["model"].path());
     GustPlantOptions po;
-    po.outputs = y.tree.value("outputs", std::string());
-    po.gust_input = y.tree.value("gust_input", std::string());
-    po.exclude_states = y.tree.value("exclude_states", std::string());
+    po.outputs = top["outputs"].text_or("");
+    po.gust_input = top["gust_input"].text_or("");
+    po.exclude_states = top["exclude_states"].text_or("");
     const GustPlant plant = extract_gust_plant(sys, po);
     GustOptions go;
-    go.method = method_from_string(y.tree.value("method", std::string("lyapunov")));
+    go.method = method_from_string(top["method"].text_or("lyapunov"));
     const auto v0 = sys.operating_point().get(op::velocity);
     for (const auto& out : plant.output_names)
       for (const char* q : {"rms_", "abar_", "n0_"}) o.result_columns.push_back(q + out);

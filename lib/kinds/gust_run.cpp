@@ -10,10 +10,10 @@
 #include "asekit/core/error.hpp"
 #include "asekit/core/operating_point.hpp"
 #include "asekit/core/sweep_range.hpp"
+#include "asekit/io/document.hpp"
 #include "asekit/io/model_file.hpp"
 #include "asekit/io/number_format.hpp"
 #include "asekit/io/study_keys.hpp"
-#include "asekit/io/yaml_model.hpp"
 #include "asekit/kinds/model_kinds.hpp"
 
 namespace ase::gust {
@@ -279,22 +279,38 @@ ResultDocument run_gust(const GustRunSpec& spec) {
 
 ResultDocument run_gust_study_file(const std::filesystem::path& file, GustRunSpec s, int threads,
                                    const std::function<void(int, int)>& progress) {
-  const YamlTree y = load_yaml_tree(file);
   const std::string fname = file.string();
-  if (!y.tree.is_object()) throw InputError(fname + ": expected a mapping of study keys");
+  const Document study = Document::load(file);
+  const Node top = study.root();
+  if (!top.is_mapping()) top.fail_expected("a mapping of study keys (docs/gust.md, \"Studies\")");
+  top.keys({"asekit", "kind", "plants", "plant", "at", "spectra", "spectrum", "scale_lengths",
+            "scale_length", "sigmas", "sigma", "velocities", "velocity", "outputs", "gust_input",
+            "exclude_states", "method", "vk_order"});
+  study.require_kind("gust_study", "an ase-gust study");
   std::vector<std::string> plants, ats{s.at}, spectra{s.spectrum};
   std::vector<double> lengths{s.scale_length}, sigmas{s.sigma}, velocities;
-  for (const auto& [key, node] : y.tree.items()) {
-    const std::string p = "/" + key;
-    auto texts = [&] { return study_text_list(y, node, p, fname); };
-    auto numbers = [&] { return study_number_list(y, node, p, fname); };
-    if (key == "plants" || key == "plant")
+  for (const auto& [key, node] : top.entries()) {
+    if (!node.exists()) continue;
+    auto texts = [&] { return study_text_list(node); };
+    auto numbers = [&] { return study_number_list(node); };
+    if (key == "asekit")
+      node.integer(1, 1);  // the schema version (docs/file-formats.md)
+    else if (key == "kind")
+      continue;  // checked by require_kind
+    else if (key == "plants" || key == "plant")
       plants = texts();
     else if (key == "at")
       ats = texts();
-    else if (key == "spectra" || key == "spectrum")
+    else if (key == "spectra" || key == "spectrum") {
       spectra = texts();
-    else if (key == "scale_lengths" || key == "scale_length")
+      for (const auto& sp : spectra) {
+        try {
+          spectrum_from_string(sp);
+        } catch (const InputError& e) {
+          node.fail(e.what());
+        }
+      }
+    } else if (key == "scale_lengths" || key == "scale_length")
       lengths = numbers();
     else if (key == "sigmas" || key == "sigma")
       sigmas = numbers();
@@ -308,24 +324,11 @@ ResultDocument run_gust_study_file(const std::filesystem::path& file, GustRunSpe
       s.plant_options.exclude_states = texts().front();
     else if (key == "method")
       s.options.method = method_from_string(texts().front());
-    else if (key == "vk_order") {
-      const double v = numbers().front();
-      if (!(v >= 1 && v <= 12 && v == std::floor(v)))
-        throw InputError(fname + ": " + y.locate(p) + ": vk_order: expected an integer 1..12");
-      s.options.von_karman_order = static_cast<int>(v);
-    } else
-      throw InputError(fname + ": " + y.locate(p) + ": unknown key '" + key +
-                       "' (expected plants, at, spectra, scale_lengths, sigmas, velocities, "
-                       "outputs, gust_input, exclude_states, method, vk_order)");
+    else if (key == "vk_order")
+      s.options.von_karman_order = node.integer(1, 12);
   }
-  if (plants.empty()) throw InputError(fname + ": no 'plants' listed");
-  for (const auto& sp : spectra) {
-    try {
-      spectrum_from_string(sp);
-    } catch (const InputError& e) {
-      throw InputError(fname + ": " + y.locate("/spectra") + ": " + e.what());
-    }
-  }
+  if (plants.empty()) top["plants"].fail_expected("the plants of the study (model files)");
+  for (const auto& sp : spectra) spectrum_from_string(sp);
   // One gust plant per (plant file, operating point); plants resolve relative to the file.
   std::vector<GustPlant> gust_plants;
   std::vector<std::pair<std::string, std::string>> labels;  // (plant as listed, at)

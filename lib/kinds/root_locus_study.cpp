@@ -1,5 +1,6 @@
 #include "asekit/kinds/root_locus_study.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -9,9 +10,9 @@
 #include "asekit/core/error.hpp"
 #include "asekit/core/frequency_damping.hpp"
 #include "asekit/core/operating_point.hpp"
+#include "asekit/io/document.hpp"
 #include "asekit/io/model_file.hpp"
 #include "asekit/io/study_keys.hpp"
-#include "asekit/io/yaml_model.hpp"
 #include "asekit/kinds/model_kinds.hpp"
 
 namespace ase {
@@ -27,43 +28,43 @@ struct StudySpec {
 };
 
 StudySpec read_study(const std::filesystem::path& file) {
-  const YamlTree y = load_yaml_tree(file);
-  const std::string f = file.string();
-  if (!y.tree.is_object()) throw InputError(f + ": expected a mapping of study keys");
+  const Document doc = Document::load(file);
+  const Node top = doc.root();
+  if (!top.is_mapping())
+    top.fail_expected("a mapping of study keys (docs/analysis-rlocus.md, \"Studies\")");
+  top.keys({"asekit", "kind", "models", "model", "plants", "plant", "sweep", "log", "feedback",
+            "feedbacks", "at", "refine_depth"});
+  doc.require_kind("rlocus_study", "an ase-rlocus study");
   StudySpec st;
-  for (const auto& [key, node] : y.tree.items()) {
-    const std::string p = "/" + key;
-    if (key == "models" || key == "model" || key == "plants" || key == "plant") {
-      st.models = study_text_list(y, node, p, f);
+  for (const auto& [key, node] : top.entries()) {
+    if (!node.exists()) continue;
+    if (key == "asekit") {
+      node.integer(1, 1);  // the schema version (docs/file-formats.md)
+    } else if (key == "models" || key == "model" || key == "plants" || key == "plant") {
+      st.models = study_text_list(node);
     } else if (key == "sweep") {
-      st.sweep = study_text_list(y, node, p, f).front();
+      st.sweep = study_text_list(node).front();
     } else if (key == "log") {
-      const std::string v = study_text_list(y, node, p, f).front();
-      if (v != "true" && v != "false")
-        throw InputError(f + ": " + y.locate(p) + ": log: '" + v + "', expected true or false");
-      st.logarithmic = v == "true";
+      st.logarithmic = node.boolean();
     } else if (key == "feedback" || key == "feedbacks") {
-      st.feedbacks = study_text_list(y, node, p, f);
+      st.feedbacks = study_text_list(node);
     } else if (key == "refine_depth") {
-      const double v = study_number_list(y, node, p, f, false).front();
-      if (!(v >= 0 && v <= 20 && v == std::floor(v)))
-        throw InputError(f + ": " + y.locate(p) + ": refine_depth: expected an integer 0..20");
-      st.refine_depth = static_cast<int>(v);
+      st.refine_depth = node.integer(0, 20);
     } else if (key == "at") {
-      if (!node.is_object())
-        throw InputError(f + ": " + y.locate(p) +
-                         ": at: expected a mapping of parameter names to values or lists");
-      for (const auto& [name, values] : node.items()) {
+      if (!node.is_mapping())
+        node.fail_expected("a mapping of parameter names to values or lists");
+      // In name order, as the reader before io/document.hpp gave them (the grid unchanged).
+      auto at = node.entries();
+      std::stable_sort(at.begin(), at.end(),
+                       [](const auto& x, const auto& y) { return x.first < y.first; });
+      for (const auto& [name, values] : at) {
         st.at_names.push_back(name);
-        st.at_values.push_back(study_number_list(y, values, p + "/" + name, f, false));
+        st.at_values.push_back(study_number_list(values, false));
       }
-    } else {
-      throw InputError(f + ": " + y.locate(p) + ": unknown key '" + key +
-                       "' (expected models, sweep, log, feedback, at, refine_depth)");
     }
   }
-  if (st.models.empty()) throw InputError(f + ": no 'models' listed");
-  if (st.sweep.empty()) throw InputError(f + ": no 'sweep' (PARAM=START:STEP:STOP) given");
+  if (st.models.empty()) top["models"].fail_expected("the models of the study (model files)");
+  if (st.sweep.empty()) top["sweep"].fail_expected("a sweep PARAM=START:STEP:STOP");
   for (auto& m : st.models) {
     std::filesystem::path mp = m;
     if (mp.is_relative()) m = (file.parent_path() / mp).lexically_normal().string();

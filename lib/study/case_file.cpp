@@ -1,6 +1,5 @@
 #include "asekit/study/case_file.hpp"
 
-#include <algorithm>
 #include <optional>
 
 #include "asekit/core/error.hpp"
@@ -9,60 +8,50 @@ namespace ase {
 
 namespace {
 
-using json = nlohmann::json;
-
-std::string text(const json& v) { return v.is_string() ? v.get<std::string>() : v.dump(); }
-
-// Keys of a mapping in file order (the YAML tree keeps mappings sorted by name).
-std::vector<std::string> keys_in_file_order(const YamlTree& y, const json& node,
-                                            const std::string& ptr) {
-  std::vector<std::string> k;
-  for (const auto& [name, v] : node.items()) k.push_back(name);
-  const auto at = [&](const std::string& n) {
-    const auto m = y.marks.find(ptr + "/" + n);
-    return m == y.marks.end() ? std::pair<int, int>{0, 0} : m->second;
-  };
-  std::stable_sort(k.begin(), k.end(), [&](auto& a, auto& b) { return at(a) < at(b); });
-  return k;
+// A scalar's text; a nested list or mapping is an error.
+std::string value_text(const Node& v) {
+  if (!v.is_scalar()) v.fail_expected("a value (a scalar)");
+  return v.text();
 }
 
 }  // namespace
 
-CaseTable read_study_cases(const YamlTree& y, const std::filesystem::path& file) {
-  const std::string f = file.string();
-  const json c = y.tree.value("cases", json());
-  if (!c.is_object()) throw InputError(f + ": no 'cases' mapping (grid, zip, list or csv)");
+CaseTable read_study_cases(const Node& cases) {
+  if (!cases.is_mapping())
+    cases.fail_expected("a 'cases' mapping (grid, zip, list or csv; docs/studies.md)");
+  cases.keys({"grid", "zip", "list", "csv"});
   std::optional<CaseTable> all;
-  for (const auto& key : keys_in_file_order(y, c, "/cases")) {
-    const std::string ptr = "/cases/" + key, where = f + ": " + y.locate(ptr) + ": " + key;
-    const json& node = c[key];
+  for (const auto& [key, node] : cases.entries()) {
+    const std::string where = node.ref().where();
     CaseTable t;
-    if ((key == "grid" || key == "zip") && node.is_object()) {
+    if (key == "grid" || key == "zip") {
+      if (!node.is_mapping()) node.fail_expected("a mapping of parameter names to lists");
       std::vector<StudyAxis> axes;
-      for (const auto& name : keys_in_file_order(y, node, ptr)) {
+      for (const auto& [name, values] : node.entries()) {
         axes.push_back({name, {}});
-        for (const auto& v : node[name].is_array() ? node[name] : json::array({node[name]}))
-          axes.back().values.push_back(text(v));
+        if (values.is_list())
+          for (const Node& v : values.items()) axes.back().values.push_back(value_text(v));
+        else if (values.exists())
+          axes.back().values.push_back(value_text(values));
       }
       t = key == "grid" ? grid_cases(axes, where) : zip_cases(axes, where);
     } else if (key == "csv") {
-      t = csv_cases(file.parent_path() / text(node), {});
-    } else if (key == "list" && node.is_array() && !node.empty() && node[0].is_object()) {
-      const std::vector<std::string> names = keys_in_file_order(y, node[0], ptr + "/0");
+      t = csv_cases(node.path(), {});
+    } else {
+      if (!node.is_list() || node.size() == 0 || !node[std::size_t{0}].is_mapping())
+        node.fail_expected("a list of mappings (one case each)");
+      const std::vector<std::string> names = node[std::size_t{0}].key_names();
       std::vector<std::vector<std::string>> rows;
-      for (const auto& r : node) {
+      for (const Node& r : node.items()) {
+        if (!r.is_mapping()) r.fail_expected("a mapping (one case)");
         rows.emplace_back();
-        for (const auto& n : names) rows.back().push_back(r.contains(n) ? text(r[n]) : "");
+        for (const auto& n : names) rows.back().push_back(r.has(n) ? value_text(r[n]) : "");
       }
       t = list_cases(names, rows, where);
-    } else {
-      throw InputError(where +
-                       ": expected grid or zip (mappings of lists), list (of mappings) "
-                       "or csv (a file)");
     }
     all = all ? combine_cases(*all, t, where) : t;
   }
-  if (!all) throw InputError(f + ": 'cases' is empty");
+  if (!all) cases.fail("'cases' is empty; expected grid, zip, list or csv");
   return *all;
 }
 

@@ -9,18 +9,18 @@
 ///       csv:  cases.csv                                           # relative to the study file
 ///
 /// Several entries combine in file order (every case of the first with every case of the
-/// next). Parameters keep the file's order; values keep their text (numbers as YAML wrote them
-/// after the reader's round trip).
+/// next). Parameters keep the file's order; values keep their text as written.
 
-#include <filesystem>
-
-#include "asekit/io/yaml_model.hpp"
+#include "asekit/io/document.hpp"
 #include "asekit/study/case_table.hpp"
 
 namespace ase {
 
-/// Builds the case table of `y.tree["cases"]`. Errors (InputError naming the file, line and
-/// key): no or empty `cases`, an unknown entry, and every error of the case-table builders.
-CaseTable read_study_cases(const YamlTree& y, const std::filesystem::path& file);
+/// Builds the case table of `cases`, the `cases` node of a study file read with
+/// io/document.hpp (Document::load(file).root()["cases"]). Errors (InputError in io's one
+/// format "file:line:col: key '/cases/grid': ..."): no or empty `cases`, an entry other than
+/// grid, zip, list or csv (the allowed entries are listed), and every error of the case-table
+/// builders (named by the key of the entry).
+CaseTable read_study_cases(const Node& cases);
 
 }  // namespace ase

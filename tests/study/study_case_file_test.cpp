@@ -5,7 +5,7 @@
 #include <fstream>
 
 #include "asekit/core/error.hpp"
-#include "asekit/io/yaml_model.hpp"
+#include "asekit/io/document.hpp"
 #include "asekit/study/case_file.hpp"
 #include "asekit/study/executor.hpp"
 #include "support/test_support.hpp"
@@ -18,7 +18,7 @@ CaseTable read(const std::string& text) {
   const auto dir = ase::test::temp_dir();
   std::ofstream(dir / "s.yaml") << text;
   std::ofstream(dir / "c.csv") << "mass,cg\nlight,0.2\nheavy,0.3\n";
-  return read_study_cases(load_yaml_tree(dir / "s.yaml"), dir / "s.yaml");
+  return read_study_cases(Document::load(dir / "s.yaml").root()["cases"]);
 }
 
 TEST(StudyCaseFile, ParametersInFileOrderEntriesCombined) {
@@ -40,11 +40,33 @@ TEST(StudyCaseFile, ErrorsNameTheFileAndLine) {
     read("cases:\n  grid:\n    velocity: []\n");
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("s.yaml: line 3"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("s.yaml:3:5: key '/cases/grid'"), std::string::npos)
+        << e.what();
     EXPECT_NE(std::string(e.what()).find("'velocity' has zero values"), std::string::npos);
   }
-  EXPECT_THROW(read("cases:\n  sweep: {v: [1]}\n"), InputError);
   EXPECT_THROW(read("model: x.yaml\n"), InputError);
+}
+
+// A misspelled entry of `cases` is an error naming the file, line, column and key and listing
+// the allowed entries (io/document.hpp message format).
+TEST(StudyCaseFile, MisspelledEntryNamesFileLineKeyAndAllowedEntries) {
+  try {
+    read("model: x.yaml\ncases:\n  grid: {v: [1, 2]}\n  zpi: {sigma: [1, 2]}\n");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("s.yaml:4:3: key '/cases/zpi': found an unknown key, "
+                                         "expected one of grid, zip, list or csv"),
+              std::string::npos)
+        << e.what();
+  }
+  try {
+    read("cases:\n  grid: {v: [[1], 2]}\n");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("s.yaml:2:14: key '/cases/grid/v/0': found a list"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 // Runner overhead: trivial cases per second through the ordered, flushed table (docs/studies.md

@@ -104,14 +104,20 @@ TEST(GustTool, StudyTableAndFileErrors) {
   }
   r = run_tool("ase-gust", "--study '" + (dir / "bad.yaml").string() + "'");
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("line 2"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("bad.yaml:2:20: key '/scale_lengths/1': found -3, expected a positive "
+                       "number"),
+            std::string::npos)
+      << r.err;
   {
     std::ofstream f(dir / "typo.yaml");
     f << "plants: [x.yaml]\nscale_length: 50\nvelocitys: [1]\n";
   }
   r = run_tool("ase-gust", "--study '" + (dir / "typo.yaml").string() + "'");
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("unknown key 'velocitys'"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("typo.yaml:3:1: key '/velocitys': found an unknown key, expected one of"),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find("velocities"), std::string::npos) << r.err;
 }
 
 // A first-order plant x' = -2 x + wg + 0.25 wg', y = x, at V = 100 m/s. Its gust-rate column

@@ -312,8 +312,9 @@ TEST(RlocusStudy, GainStudyJsonAndErrors) {
   }
   r = run_tool("ase-rlocus", "--study " + (dir / "typo.yaml").string());
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_THAT(r.err, HasSubstr("line 3"));
-  EXPECT_THAT(r.err, HasSubstr("unknown key 'fedback'"));
+  EXPECT_THAT(r.err, HasSubstr("typo.yaml:3:1: key '/fedback': found an unknown key, expected "
+                               "one of asekit, kind, models"));
+  EXPECT_THAT(r.err, HasSubstr("feedback"));
   {
     std::ofstream f(dir / "zero.yaml");
     f << "models: " << model() << "\nsweep: gain=0:0:1\n";
