@@ -2,7 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "asekit/aero/yaml_reader.hpp"
+#include "asekit/aero/detail/document_reader.hpp"
 #include "asekit/core/error.hpp"
 #include "asekit/io/atomic_file.hpp"
 #include "asekit/io/document.hpp"

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <map>
 
-#include "asekit/aero/yaml_reader.hpp"
+#include "asekit/aero/detail/document_reader.hpp"
 #include "asekit/core/error.hpp"
 #include "asekit/io/atomic_file.hpp"
 #include "asekit/io/csv_table.hpp"

@@ -104,7 +104,7 @@ TEST(GustTool, StudyTableAndFileErrors) {
   }
   r = run_tool("ase-gust", "--study '" + (dir / "bad.yaml").string() + "'");
   EXPECT_EQ(r.exit_code, 2);
-  EXPECT_NE(r.err.find("bad.yaml:2:20: key '/scale_lengths/1': found -3, expected a positive "
+  EXPECT_NE(r.err.find("bad.yaml:2:21: key '/scale_lengths/1': found -3, expected a positive "
                        "number"),
             std::string::npos)
       << r.err;

@@ -1,8 +1,9 @@
 #pragma once
 /// @file
-/// Access by JSON pointer to a structured file read with io/document.hpp (internal to the GAF,
-/// fit and aeroelastic model files): every error is io's one message format
-/// "file:line:col: key '/a/b': found X, expected Y", and keys() makes a misspelled key an error.
+/// Internal to the GAF, fit and aeroelastic model file readers (not a public header): access by
+/// JSON pointer to a structured file read with io/document.hpp. Every error is io's one message
+/// format "file:line:col: key '/a/b': found X, expected Y", and keys() makes a misspelled key an
+/// error.
 
 #include <Eigen/Dense>
 #include <algorithm>
@@ -14,7 +15,6 @@
 #include "asekit/core/error.hpp"
 #include "asekit/io/document.hpp"
 #include "asekit/io/number_format.hpp"
-#include "asekit/io/yaml_model.hpp"
 
 namespace ase::aero_detail {
 
