@@ -60,8 +60,8 @@ int main(int argc, char** argv) {
     const std::filesystem::path file = study;
     const Node top = Document::load(file).root();
     if (!top.is_mapping()) top.fail_expected("a mapping of study keys (docs/studies.md)");
-    top.keys({"asekit", "kind", "model", "outputs", "gust_input", "exclude_states", "method",
-              "cases"});
+    top.keys(
+        {"asekit", "kind", "model", "outputs", "gust_input", "exclude_states", "method", "cases"});
     if (top.has("asekit")) top["asekit"].integer(1, 1);  // the schema version
     const std::string kind = top["kind"].text_or("gust_rms");
     if (kind != "gust_rms")

@@ -3,9 +3,9 @@
 #include <cmath>
 #include <numbers>
 
+#include "asekit/aero/detail/document_reader.hpp"
 #include "asekit/aero/gaf_file.hpp"
 #include "asekit/aero/strip_theory.hpp"
-#include "asekit/aero/detail/document_reader.hpp"
 #include "asekit/aeroelastic/wing_strips.hpp"
 #include "asekit/io/csv_table.hpp"
 #include "asekit/io/mode_shapes.hpp"

@@ -51,8 +51,7 @@ StudySpec read_study(const std::filesystem::path& file) {
     } else if (key == "refine_depth") {
       st.refine_depth = node.integer(0, 20);
     } else if (key == "at") {
-      if (!node.is_mapping())
-        node.fail_expected("a mapping of parameter names to values or lists");
+      if (!node.is_mapping()) node.fail_expected("a mapping of parameter names to values or lists");
       // In name order, as the reader before io/document.hpp gave them (the grid unchanged).
       auto at = node.entries();
       std::stable_sort(at.begin(), at.end(),

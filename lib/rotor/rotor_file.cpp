@@ -8,8 +8,8 @@
 #include <sstream>
 
 #include "asekit/core/error.hpp"
-#include "asekit/io/number_format.hpp"
 #include "asekit/io/document.hpp"
+#include "asekit/io/number_format.hpp"
 #include "asekit/structure/beam_file.hpp"
 
 namespace ase {
@@ -144,7 +144,8 @@ void read_elastic_blades(const Reader& r, RotorParameters& p) {
   if (beam.empty())
     r.fail(ptr + "/beam",
            "missing; expected the beam model file (kind structure, docs/structure.md)");
-  const fs::path file = fs::path(beam).is_absolute() ? fs::path(beam) : r.doc.path().parent_path() / beam;
+  const fs::path file =
+      fs::path(beam).is_absolute() ? fs::path(beam) : r.doc.path().parent_path() / beam;
   if (!fs::exists(file)) r.fail(ptr + "/beam", "file '" + file.string() + "' not found");
   auto spec = std::make_shared<ElasticBladeSpec>();
   spec->beam = std::make_shared<const structure::BeamModel>(structure::read_beam_file(file).beam);

@@ -72,7 +72,8 @@ bool is_structure_file(const fs::path& path) {
 BeamFile read_beam_file(const fs::path& path) {
   const Document doc = Document::load(path);
   const Node top = doc.root();
-  if (!top.is_mapping()) top.fail_expected("a mapping with a 'structure' block (docs/structure.md)");
+  if (!top.is_mapping())
+    top.fail_expected("a mapping with a 'structure' block (docs/structure.md)");
   top.keys({"kind", "structure"});
   doc.require_kind("structure", "a structure model (docs/structure.md)");
   const Node s = top["structure"];
@@ -107,8 +108,8 @@ BeamFile read_beam_file(const fs::path& path) {
   b.reference_length = s["reference_length"].number_or(b.reference_length);
   b.elements = s["elements"].integer_or(b.elements, -1000000000, 1000000000);
   if (s.has("mesh"))
-    b.mesh = s["mesh"].choice<MeshKind>({{"uniform", MeshKind::uniform},
-                                         {"stations", MeshKind::stations}});
+    b.mesh = s["mesh"].choice<MeshKind>(
+        {{"uniform", MeshKind::uniform}, {"stations", MeshKind::stations}});
   if (s.has("nodes")) b.node_x = numbers(s["nodes"]);
   b.axial_order = s["axial_order"].integer_or(b.axial_order, -1000000000, 1000000000);
   b.torsion_order = s["torsion_order"].integer_or(b.torsion_order, -1000000000, 1000000000);
@@ -118,9 +119,10 @@ BeamFile read_beam_file(const fs::path& path) {
     if (!v.is_list()) v.fail_expected("a list such as [flap, lag, torsion]");
     b.active = {false, false, false, false};
     for (const Node& e : v.items()) {
-      const int a = e.choice<int>({{"axial", 0}, {"lag", 1}, {"flap", 2}, {"torsion", 3}});
-      (a == 0 ? b.active.axial : a == 1 ? b.active.lag : a == 2 ? b.active.flap : b.active.torsion) =
-          true;
+      *e.choice<bool*>({{"axial", &b.active.axial},
+                        {"lag", &b.active.lag},
+                        {"flap", &b.active.flap},
+                        {"torsion", &b.active.torsion}}) = true;
     }
   }
   if (!s.has("root"))
@@ -205,8 +207,7 @@ BeamFile read_beam_file(const fs::path& path) {
       e.keys({"name", "x", "mass", "offset", "inertia"});
       PointMass pm;
       pm.name = e["name"].text_or("mass" + std::to_string(i + 1));
-      if (!e.has("x") || !e.has("mass"))
-        e.fail("point mass needs 'x' (m) and 'mass' (kg)");
+      if (!e.has("x") || !e.has("mass")) e.fail("point mass needs 'x' (m) and 'mass' (kg)");
       pm.x = e["x"].number();
       pm.mass = e["mass"].number();
       if (e.has("offset")) {

@@ -148,7 +148,8 @@ TEST(RotorFile, MisspelledKeyNamesFileLineKeyAndAllowedKeys) {
             std::string::npos)
       << e;
   EXPECT_NE(e.find("hinge_offset"), std::string::npos) << e;
-  write(dir / "top.yaml", "kind: rotor\nrotor:\n  num_blades: 3\n  radius: 5\noperating_pont: {}\n");
+  write(dir / "top.yaml",
+        "kind: rotor\nrotor:\n  num_blades: 3\n  radius: 5\noperating_pont: {}\n");
   e = error_of(dir / "top.yaml");
   EXPECT_NE(e.find("top.yaml:5:1: key '/operating_pont': found an unknown key, expected one of"),
             std::string::npos)
