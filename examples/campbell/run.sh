@@ -42,7 +42,7 @@ avg = [r for r in rows if r["method"] == "mbc-average"]
 for om in sorted({float(r["rotor_speed"]) for r in rows}):
     here = [r for r in avg if float(r["rotor_speed"]) == om]
     # Collective (and differential) flap: |lambda| = nu_beta Omega (no aerodynamic stiffness in hover).
-    flap = [r for r in here if r["dominant_dofs"].startswith(("beta_*, collective", "beta_*, differential"))]
+    flap = [r for r in here if r["dominant_dofs"].startswith(("beta.collective", "beta.diff"))]
     f_ref = math.sqrt(nu_flap2) * om / (2 * math.pi)
     if len(flap) != 2 or any(abs(float(r["freq_hz"]) / f_ref - 1) > 1e-9 for r in flap):
         fail.append(f"collective flap at {om}: {[r['freq_hz'] for r in flap]} vs {f_ref}")
@@ -50,7 +50,7 @@ for om in sorted({float(r["rotor_speed"]) for r in rows}):
     s = c_lag / (2 * I)
     if nu_lag2 * om * om > s * s:
         ref = complex(-s, math.sqrt(nu_lag2 * om * om - s * s))
-        lag = [r for r in here if r["dominant_dofs"].startswith(("zeta_*, collective", "zeta_*, differential"))]
+        lag = [r for r in here if r["dominant_dofs"].startswith(("zeta.collective", "zeta.diff"))]
         if len(lag) != 2 or any(abs(lam(r) - ref) > 1e-9 * abs(ref) for r in lag):
             fail.append(f"collective lag at {om}: {[lam(r) for r in lag]} vs {ref}")
 # Every Floquet row sits on the track of the averaged mode with its eigenvalue (isotropic rotor).
@@ -62,7 +62,7 @@ for f in (r for r in rows if r["method"] == "floquet-mbc"):
 # speeds, near the body frequency (Coleman: the regressive lag frequency (1 - nu_z) Omega meets it).
 unstable = [r for r in avg if float(r["damping"]) < 0]
 tracks = {r["track"] for r in unstable}
-if len(tracks) != 1 or not all(r["dominant_dofs"].startswith("zeta_*, cyclic regressive") for r in unstable):
+if len(tracks) != 1 or not all(r["dominant_dofs"].startswith("zeta.cyclic1 regressive") for r in unstable):
     fail.append(f"unstable rows: {[(r['rotor_speed'], r['dominant_dofs']) for r in unstable]}")
 elif not all(float(r["rotor_speed"]) >= 60 and abs(abs(lam(r)) / body - 1) < 0.1 for r in unstable):
     fail.append(f"instability not near the body frequency {body}: {[(r['rotor_speed'], abs(lam(r))) for r in unstable]}")

@@ -90,8 +90,8 @@ int require_signal(const SignalList& list, std::string_view name, std::string_vi
 bool glob_match(std::string_view p, std::string_view t) {
   size_t pi = 0, ti = 0, star = std::string_view::npos, mark = 0;
   while (ti < t.size()) {
-    // '*' first: a pattern star is a wildcard even against a literal '*' in the name (the MBC
-    // names "flap_moment_*, collective" hold one).
+    // '*' first: a pattern star is a wildcard even against a literal '*' in a name (one read
+    // from a file may hold one).
     if (pi < p.size() && p[pi] == '*') {
       star = pi++;
       mark = ti;

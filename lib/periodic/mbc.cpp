@@ -78,8 +78,23 @@ std::string base_name(const SignalList& list, const std::vector<int>& idx) {
     }
     base = first.substr(0, pre) + "*" + first.substr(first.size() - std::min(suf, first.size() - pre));
   }
+  // The blade-specific part goes: "of blade *" as a word, and each remaining '*' with the
+  // separators around it, kept as one separator between two words ("blade_*_flap" ->
+  // "blade_flap", "flap_moment_*" -> "flap_moment"). The base then holds no '*' or ',' from
+  // the blade numbering, so "flap_moment.cos1" can be selected by name or glob pattern.
   static const std::regex blade_word(R"(\s*\b(of\s+)?blade\s*\*)", std::regex::icase);
   base = std::regex_replace(base, blade_word, "");
+  static const std::regex star(R"(([\s_.\-]*)\*+([\s_.\-]*))");
+  std::string out;
+  std::smatch m;
+  std::string rest = base;
+  while (std::regex_search(rest, m, star)) {
+    out += m.prefix().str();
+    const bool between = !out.empty() && m.suffix().length() > 0;
+    if (between) out += m[1].length() > 0 ? m[1].str().substr(0, 1) : m[2].str().substr(0, 1);
+    rest = m.suffix().str();
+  }
+  base = out + rest;
   static const std::regex spaces(R"(\s{2,})");
   base = std::regex_replace(base, spaces, " ");
   while (!base.empty() && std::isspace(static_cast<unsigned char>(base.back()))) base.pop_back();
@@ -179,10 +194,10 @@ MbcCoordinate mbc_coordinate(int n, int i, int* harmonic) {
 std::string mbc_suffix(int n, int i) {
   int h = 0;
   switch (mbc_coordinate(n, i, &h)) {
-    case MbcCoordinate::collective: return ", collective";
-    case MbcCoordinate::differential: return ", differential";
-    case MbcCoordinate::cyclic_cos: return ", cyclic cos" + (h > 1 ? " " + std::to_string(h) : "");
-    case MbcCoordinate::cyclic_sin: return ", cyclic sin" + (h > 1 ? " " + std::to_string(h) : "");
+    case MbcCoordinate::collective: return ".collective";
+    case MbcCoordinate::differential: return ".diff";
+    case MbcCoordinate::cyclic_cos: return ".cos" + std::to_string(h);
+    case MbcCoordinate::cyclic_sin: return ".sin" + std::to_string(h);
   }
   return "";
 }

@@ -14,9 +14,10 @@
 ///     q_d = (1/N) sum q_b (-1)^b.
 /// - MBC signals take the positions of the blade signals they replace, in the order
 ///   collective, cyclic cos 1, cyclic sin 1, ..., cyclic cos K, cyclic sin K, differential;
-///   fixed-frame signals are untouched. Names: "<base>, collective", "<base>, cyclic cos",
-///   "<base>, cyclic sin" (harmonic 1), "<base>, cyclic cos 2", ..., "<base>, differential",
-///   where <base> is the blade-1 name with the blade-specific characters removed.
+///   fixed-frame signals are untouched. Names: "<base>.collective", "<base>.cos1",
+///   "<base>.sin1" (harmonic 1), "<base>.cos2", ..., "<base>.diff", where <base> is the
+///   blade-1 name with the blade-specific characters (and the separator before them) removed:
+///   "flap_moment_1" -> "flap_moment.cos1". No ',' or '*', so select() addresses each one.
 /// - States: a rotating state of derivative order 1 transforms with T. For a second-order DOF
 ///   (derivative order 2) the displacement q transforms with T and the rate with
 ///     q_rot' = T q_mbc' + Omega dT/dpsi q_mbc,
@@ -71,7 +72,11 @@ MbcLayout mbc_layout(const StateSpace& model, int num_blades = 0);
 /// Coordinate of row/column i (0-based) of an N-blade set, and its harmonic (0 for
 /// collective, k for cyclic, N/2 for differential).
 MbcCoordinate mbc_coordinate(int num_blades, int i, int* harmonic = nullptr);
-/// Suffix of MBC signal i of an N-blade set (", collective", ", cyclic cos 2", ...).
+/// Suffix of MBC signal i of an N-blade set: ".collective", ".cos1", ".sin1", ".cos2", ...,
+/// ".diff" (the differential coordinate of an even N). An MBC signal is named
+/// base + suffix, the base being the blade-1 name without its blade number ("flap_moment_1"
+/// -> "flap_moment.cos1"), so one coordinate can be selected by name or glob pattern
+/// ("flap_moment.cos1", "flap_moment.*", "*.collective"); see docs/periodic.md.
 std::string mbc_suffix(int num_blades, int i);
 
 /// The N x N matrix T(psi) of one set (q_rot = T q_mbc), and its first and second azimuth

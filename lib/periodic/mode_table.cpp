@@ -50,7 +50,7 @@ std::string dominant_dofs(const ComplexVector& v, const SignalList& states, int 
   };
   std::vector<Entry> entries;
   std::map<std::string, size_t> cyclic_index;
-  static const std::regex cyc(R"(^(.*), cyclic (cos|sin)( \d+)?$)");
+  static const std::regex cyc(R"(^(.*)\.(cos|sin)(\d+)$)");
   double total = 0.0;
   for (int i = 0; i < static_cast<int>(states.size()) && i < v.size(); ++i) {
     if (is_rate(states, i)) continue;
@@ -59,11 +59,11 @@ std::string dominant_dofs(const ComplexVector& v, const SignalList& states, int 
     const std::string& name = states[static_cast<size_t>(i)].name;
     std::smatch m;
     if (std::regex_match(name, m, cyc)) {
-      const std::string key = m[1].str() + ", cyclic" + m[3].str();
+      const std::string key = m[1].str() + ".cyclic" + m[3].str();
       auto it = cyclic_index.find(key);
       if (it == cyclic_index.end()) {
         it = cyclic_index.emplace(key, entries.size()).first;
-        entries.push_back({key, 0.0, {}, {}, true, m[3].length() ? std::stoi(m[3].str()) : 1});
+        entries.push_back({key, 0.0, {}, {}, true, std::stoi(m[3].str())});
       }
       Entry& e = entries[it->second];
       e.share += s;

@@ -7,7 +7,7 @@
 /// dominant_dofs: the states whose share |v_i|^2 / sum_j |v_j|^2 of the mode shape is largest
 /// (rate states of second-order DOFs are left out; their share follows the displacement), as
 /// "name 62%; name 20%". MBC cyclic cos/sin states of one set are combined into one entry
-/// named "<base>, cyclic[ k] progressive" or "regressive". For the mode e^{lambda t} v with
+/// named "<base>.cyclic<k> progressive" or "regressive". For the mode e^{lambda t} v with
 /// Im(lambda) = omega > 0 the pair whirls forward (with the rotor) when Im(v_sin conj(v_cos)) < 0,
 /// at the signed whirl rate W = omega (forward) or -omega (backward). A blade pattern of
 /// rotating-frame frequency omega_r >= 0 appears in harmonic k as the progressive whirl

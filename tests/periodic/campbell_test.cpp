@@ -20,9 +20,9 @@ TEST(ModeTable, CyclicPairIsProgressiveForStaticBladePattern) {
                                                         Matrix::Zero(0, 3), Matrix::Zero(0, 0), xs);
   const auto rows = eigen_modes(mbc(r, 0.0, 2.0), "mbc-eigen");
   ASSERT_EQ(rows.size(), 2u);  // the real collective and one row for the pair
-  EXPECT_EQ(rows[0].dominant_dofs, "x, collective 100%");
+  EXPECT_EQ(rows[0].dominant_dofs, "x.collective 100%");
   EXPECT_NEAR(rows[1].eigenvalue.imag(), 2.0, 1e-12);
-  EXPECT_EQ(rows[1].dominant_dofs, "x, cyclic progressive 100%");
+  EXPECT_EQ(rows[1].dominant_dofs, "x.cyclic1 progressive 100%");
   const std::string csv = mode_table_csv(rows);
   EXPECT_EQ(csv.substr(0, csv.find('\n')), "mode,freq_hz,damping,method,dominant_dofs,real,imag");
 }
@@ -52,7 +52,7 @@ TEST(Campbell, TracksIsotropicRotorModesAcrossRotorSpeeds) {
   EXPECT_NE(csv.find("regressive"), std::string::npos);
 }
 
-// The DOF names of a dominant_dofs text ("hub x 45%; lag, cyclic regressive 11%"), shares dropped.
+// The DOF names of a dominant_dofs text ("hub x 45%; lag.cyclic1 regressive 11%"), shares dropped.
 std::set<std::string> dof_names(const std::string& text) {
   std::set<std::string> out;
   size_t start = 0;
@@ -138,11 +138,11 @@ TEST(ModeTable, SoftInPlaneRegressiveLagWhirlsForwardButIsRegressive) {
   const auto rows = eigen_modes(mbc(r, 0.0, Om), "mbc-eigen");
   ASSERT_EQ(rows.size(), 3u);
   EXPECT_NEAR(rows[0].eigenvalue.imag(), wr, 1e-12);
-  EXPECT_EQ(rows[0].dominant_dofs, "lag, collective 100%");
+  EXPECT_EQ(rows[0].dominant_dofs, "lag.collective 100%");
   EXPECT_NEAR(rows[1].eigenvalue.imag(), Om - wr, 1e-12);
-  EXPECT_EQ(rows[1].dominant_dofs, "lag, cyclic regressive 100%");
+  EXPECT_EQ(rows[1].dominant_dofs, "lag.cyclic1 regressive 100%");
   EXPECT_NEAR(rows[2].eigenvalue.imag(), Om + wr, 1e-12);
-  EXPECT_EQ(rows[2].dominant_dofs, "lag, cyclic progressive 100%");
+  EXPECT_EQ(rows[2].dominant_dofs, "lag.cyclic1 progressive 100%");
 }
 
 }  // namespace

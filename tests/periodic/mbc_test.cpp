@@ -6,6 +6,7 @@
 
 #include "../validation/periodic/isotropic_rotor.hpp"
 #include "asekit/core/error.hpp"
+#include "asekit/core/interconnect.hpp"
 #include "asekit/periodic/mbc.hpp"
 
 namespace ase {
@@ -34,9 +35,10 @@ TEST(MbcMatrix, InverseIsWeightedTranspose) {
   const Matrix t4 = mbc_matrix(4, 0.0);
   EXPECT_DOUBLE_EQ(t4(0, 3), -1.0);
   EXPECT_DOUBLE_EQ(t4(1, 3), 1.0);
-  EXPECT_EQ(mbc_suffix(4, 3), ", differential");
-  EXPECT_EQ(mbc_suffix(5, 3), ", cyclic cos 2");
-  EXPECT_EQ(mbc_suffix(5, 2), ", cyclic sin");
+  EXPECT_EQ(mbc_suffix(4, 3), ".diff");
+  EXPECT_EQ(mbc_suffix(5, 3), ".cos2");
+  EXPECT_EQ(mbc_suffix(5, 2), ".sin1");
+  EXPECT_EQ(mbc_suffix(5, 0), ".collective");
 }
 
 // Independent first-order blades x_b' = -a x_b (LTI in the rotating frame): the MBC model is
@@ -54,9 +56,9 @@ TEST(Mbc, IndependentFirstOrderBladesAnalytic) {
   EXPECT_LT((m.A() - expected).cwiseAbs().maxCoeff(), 1e-14);
   EXPECT_LT((m.B() - Matrix::Identity(3, 3)).cwiseAbs().maxCoeff(), 1e-14);
   EXPECT_LT((m.C() - Matrix::Identity(3, 3)).cwiseAbs().maxCoeff(), 1e-14);
-  EXPECT_EQ(m.states()[0].name, "x, collective");
-  EXPECT_EQ(m.states()[1].name, "x, cyclic cos");
-  EXPECT_EQ(m.states()[2].name, "x, cyclic sin");
+  EXPECT_EQ(m.states()[0].name, "x.collective");
+  EXPECT_EQ(m.states()[1].name, "x.cos1");
+  EXPECT_EQ(m.states()[2].name, "x.sin1");
   EXPECT_EQ(m.states()[1].frame, Frame::fixed);
   EXPECT_EQ(m.states()[1].blade, 0);
 }
@@ -87,8 +89,47 @@ TEST(Mbc, IndependentSecondOrderBladesShiftByOmega) {
   EXPECT_NEAR(im[1], w, 1e-12);
   EXPECT_NEAR(im[2], w, 1e-12);
   EXPECT_NEAR(im[3], w + om, 1e-12);
-  EXPECT_EQ(m.states()[3].name, "flap, differential");
-  EXPECT_EQ(m.states()[5].name, "flap rate, cyclic cos");
+  EXPECT_EQ(m.states()[3].name, "flap.diff");
+  EXPECT_EQ(m.states()[5].name, "flap rate.cos1");
+}
+
+// Issue 15: the MBC names were "flap_moment_*, collective", which a comma-separated selection
+// cannot address. Now each coordinate is one name without ',' or '*': select() picks exactly
+// one signal by name, one set by "base.*" and every collective by "*.collective".
+TEST(Mbc, NamesAreSelectableOneByOne) {
+  const int n = 3;
+  SignalList xs, us, ys;
+  for (int b = 1; b <= n; ++b) {
+    xs.push_back(rot("flap_" + std::to_string(b), b));
+    us.push_back(rot("pitch_" + std::to_string(b), b, 0));
+    ys.push_back(rot("flap_moment_" + std::to_string(b), b, 0));
+  }
+  ys.push_back({"blade_1_root_shear", "", "", Frame::rotating, 1, 0, StateKind::none});
+  ys.push_back({"blade_2_root_shear", "", "", Frame::rotating, 2, 0, StateKind::none});
+  ys.push_back({"blade_3_root_shear", "", "", Frame::rotating, 3, 0, StateKind::none});
+  Matrix c = Matrix::Zero(2 * n, n);
+  c.topRows(n) = Matrix::Identity(n, n);
+  c.bottomRows(n) = 2.0 * Matrix::Identity(n, n);
+  const StateSpace r = StateSpace::without_disturbances(-Matrix::Identity(n, n), Matrix::Identity(n, n), c,
+                                                        Matrix::Zero(2 * n, n), xs, us, ys);
+  const StateSpace m = mbc(r, 0.3, 2.0);
+  std::vector<std::string> names;
+  for (const Signal& s : m.outputs()) names.push_back(s.name);
+  const std::vector<std::string> expected = {"flap_moment.collective", "flap_moment.cos1", "flap_moment.sin1",
+                                             "blade_root_shear.collective", "blade_root_shear.cos1",
+                                             "blade_root_shear.sin1"};
+  EXPECT_EQ(names, expected);
+  EXPECT_EQ(m.inputs()[1].name, "pitch.cos1");
+  for (const std::string& name : expected) {
+    const StateSpace one = select(m, "", name);
+    ASSERT_EQ(one.outputs().size(), 1u) << name;
+    EXPECT_EQ(one.outputs()[0].name, name);
+  }
+  EXPECT_EQ(select(m, "", "flap_moment.*").outputs().size(), 3u);
+  EXPECT_EQ(select(m, "", "*.collective").outputs().size(), 2u);
+  const StateSpace two = select(m, "pitch.collective", "flap_moment.cos1,flap_moment.sin1");
+  EXPECT_EQ(two.inputs().size(), 1u);
+  EXPECT_EQ(two.outputs().size(), 2u);
 }
 
 TEST(Mbc, UntaggedOrderTwoStatesFollowOpenFastOrder) {

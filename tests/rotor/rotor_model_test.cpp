@@ -183,8 +183,8 @@ TEST(RotorModel, IndividualPitchIsTheSwashplateBladeByBlade) {
   const PeriodicStateSpace rotating = linearize_periodic(m, orbit, swash, Vector::Zero(3));
   const PeriodicStateSpace fixed = mbc(rotating);
   const SignalList& in = fixed.reference().inputs();
-  const int collective = require_signal(in, "pitch_*, collective", "input");
-  const int cyclic_cos = require_signal(in, "pitch_*, cyclic cos", "input");
+  const int collective = require_signal(in, "pitch.collective", "input");
+  const int cyclic_cos = require_signal(in, "pitch.cos1", "input");
   for (int k = 0; k < fixed.num_samples(); ++k) {
     const Matrix& B = fixed.sample(k).B();
     EXPECT_LT((B.col(collective) - B.col(0)).norm(), 1e-10 * B.col(0).norm()) << k;

@@ -30,9 +30,9 @@ TEST(IndividualPitch, WindTurbineIpcInputsAfterMbc) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const StateSpace avg = read_state_space(averaged);
   const int theta0 = require_signal(avg.inputs(), "theta0", "input");
-  const int collective = require_signal(avg.inputs(), "pitch_*, collective", "input");
-  require_signal(avg.inputs(), "pitch_*, cyclic cos", "input");
-  require_signal(avg.inputs(), "pitch_*, cyclic sin", "input");
+  const int collective = require_signal(avg.inputs(), "pitch.collective", "input");
+  require_signal(avg.inputs(), "pitch.cos1", "input");
+  require_signal(avg.inputs(), "pitch.sin1", "input");
   EXPECT_LT((avg.B().col(collective) - avg.B().col(theta0)).norm(),
             1e-10 * avg.B().col(theta0).norm());
   EXPECT_LT((avg.D().col(collective) - avg.D().col(theta0)).norm(),

@@ -33,7 +33,7 @@ TEST(PeriodicTool, OpenFastRotatingSetThroughMbcAndAveraging) {
   int collective = 0;
   for (const auto& s : m.states()) {
     EXPECT_EQ(s.frame, Frame::fixed) << s.name;
-    collective += s.name.find(", collective") != std::string::npos;
+    collective += s.name.find(".collective") != std::string::npos;
   }
   EXPECT_GT(collective, 0);
 }

@@ -44,8 +44,8 @@ TEST(RotorElasticTools, TrimLinearizeAndPeriodic) {
     return std::complex<double>();
   };
   const double Om = 6.0;
-  const auto lag0 = find("lag1_*, collective"), lag_r = find("lag1_*, cyclic regressive");
-  const auto flap0 = find("flap1_*, collective"), flap_p = find("flap1_*, cyclic progressive");
+  const auto lag0 = find("lag1.collective"), lag_r = find("lag1.cyclic1 regressive");
+  const auto flap0 = find("flap1.collective"), flap_p = find("flap1.cyclic1 progressive");
   EXPECT_NEAR(lag0.imag(), 11.421, 0.01 * 11.421);
   EXPECT_NEAR(lag_r.imag(), lag0.imag() - Om, 1e-6);
   EXPECT_NEAR(lag_r.real(), lag0.real(), 1e-6);
