@@ -1,6 +1,7 @@
 #include "asekit/analysis/relinearizable.hpp"
 
 #include <algorithm>
+#include <charconv>
 
 #include "asekit/core/error.hpp"
 
@@ -82,7 +83,14 @@ std::function<Matrix(double)> operating_point_state_matrix(
   return [model, swept, fixed](double p) {
     OperatingPoint op = fixed;
     op.set(swept, p);
-    return model->linearize(op).A();
+    try {
+      return model->linearize(op).A();
+    } catch (const NumericalError& e) {
+      // Name the point (a trim that does not converge there, ...): shortest round-trip value.
+      char buf[32];
+      const auto end = std::to_chars(buf, buf + sizeof buf, p).ptr;
+      throw NumericalError("at " + swept + " = " + std::string(buf, end) + ": " + e.what());
+    }
   };
 }
 

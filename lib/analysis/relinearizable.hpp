@@ -33,12 +33,15 @@ class RelinearizableModel {
   /// for the aeroelastic kind: its defaults are applied by linearize()).
   virtual OperatingPoint nominal() const = 0;
   /// State space at `op` (parameters by their canonical names; same states for every op).
-  /// @throws InputError for values out of range or combinations the model refuses.
+  /// @throws InputError for values out of range or combinations the model refuses;
+  /// NumericalError when the model cannot be linearized there (its trim does not converge).
   virtual StateSpace linearize(const OperatingPoint& op) const = 0;
 };
 
 /// A(p) for sweep_eigenvalues(): the model linearized at its nominal point with `parameter` = p
-/// (names may be aliases, parameter_name()).
+/// (names may be aliases, parameter_name()). The function rethrows a NumericalError of
+/// linearize() (a trim that does not converge) as a NumericalError that names the point
+/// ("at rotor_speed = 42: ..."); with SweepOptions::skip_failed_points a sweep records it.
 /// @throws InputError when the model does not expose `parameter` (lists the ones it has).
 std::function<Matrix(double)> operating_point_state_matrix(
     std::shared_ptr<const RelinearizableModel> model, const std::string& parameter);

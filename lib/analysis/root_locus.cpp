@@ -55,6 +55,7 @@ struct LocusInput {
   StateMatrixFunction a_of_p;
   SignalList states;
   const LoopGainFamily* family = nullptr;  ///< gain loci with continuation
+  bool skip_failed_points = false;         ///< operating-point sweeps: record failed points
 };
 
 std::string number_text(double v) { return format_double(v); }
@@ -124,6 +125,18 @@ ResultTable branches_table(const std::string& parameter, const RootLocusResult& 
   return t;
 }
 
+ResultTable failed_table(const std::string& parameter, const std::vector<FailedPoint>& failed) {
+  ResultTable t("failed_points", {{parameter, ""}, {"point", ""}, {"error", ""}});
+  for (const FailedPoint& f : failed) {
+    std::vector<TableCell> row;
+    row.emplace_back(f.parameter);
+    row.emplace_back(std::string(f.refinement ? "refined" : "grid"));
+    row.emplace_back(f.message);
+    t.rows.push_back(std::move(row));
+  }
+  return t;
+}
+
 ResultTable zeros_table(const ComplexVector& zeros) {
   ResultTable t("zeros", {{"real", "1/s"}, {"imag", "1/s"}, {"freq_hz", "Hz"}, {"damping", ""}});
   for (Eigen::Index k = 0; k < zeros.size(); ++k) {
@@ -135,8 +148,10 @@ ResultTable zeros_table(const ComplexVector& zeros) {
   return t;
 }
 
+bool tracked_sweep(const RootLocusOptions& o) { return o.track > 0 || !o.track_branches.empty(); }
+
 void check_options(const RootLocusOptions& o, bool gain) {
-  const bool tracked = o.track > 0 || !o.track_branches.empty();
+  const bool tracked = tracked_sweep(o);
   if (o.continuation && !gain)
     throw InputError(
         "continuation applies to a gain sweep, not to an operating-point sweep (track "
@@ -159,6 +174,7 @@ RootLocusResult sweep_locus(const LocusInput& in, const SweepRange& range,
   so.max_refinement_depth = o.refine_depth;
   so.max_bisections = o.crossing_steps;
   so.progress = o.progress;
+  so.skip_failed_points = in.skip_failed_points;
   const bool tracked = o.track > 0 || !o.track_branches.empty();
   if (o.dominant > 0 && !tracked) so.labeler = dominant_labeler(in.states, o.dominant);
   RootLocusResult r;
@@ -215,6 +231,10 @@ RootLocusResult sweep_locus(const LocusInput& in, const SweepRange& range,
   r.document.metadata = std::move(metadata);
   r.document.tables.push_back(branches_table(range.name, r, values));
   r.document.tables.push_back(crossing_table(r.crossings));
+  if (in.skip_failed_points) {
+    r.document.metadata.emplace_back("failed_points", std::to_string(r.sweep.failed.size()));
+    r.document.tables.push_back(failed_table(range.name, r.sweep.failed));
+  }
   return r;
 }
 
@@ -225,6 +245,10 @@ std::string RootLocusResult::summary() const {
   o << sweep.parameters.size() << " points (" << grid_points << " on the grid), "
     << sweep.eigenvalues.cols() << " branches, " << crossings.size()
     << " crossing(s) of the imaginary axis, " << sweep.evaluations << " evaluations of A\n";
+  if (!sweep.failed.empty()) {
+    o << sweep.failed.size() << " point(s) failed and are left out (table failed_points):\n";
+    for (const FailedPoint& f : sweep.failed) o << "  " << f.message << "\n";
+  }
   if (!method_summary.empty()) o << method_summary << "\n";
   for (const AxisCrossing& c : crossings)
     o << "  branch " << c.branch << ": " << c.parameter << " = " << format_double(c.value) << ", "
@@ -324,8 +348,20 @@ RootLocusResult operating_root_locus(const std::shared_ptr<const RelinearizableM
   for (const OperatingParameter& p : fixed.parameters) base.set(p.name, p.value, p.unit);
   LocusInput in;
   in.a_of_p = operating_point_state_matrix(model, range.name, base);
-  in.states =
-      model->linearize(sweep_point(*model, range.name, base, range.values().front())).states();
+  in.skip_failed_points = !tracked_sweep(options);
+  // The state names from the first value that linearizes (the sweep records the others).
+  const std::vector<double> values = range.values();
+  bool have_states = false;
+  for (std::size_t k = 0; k < values.size() && !have_states; ++k) {
+    try {
+      in.states = model->linearize(sweep_point(*model, range.name, base, values[k])).states();
+      have_states = true;
+    } catch (const NumericalError& e) {
+      if (!in.skip_failed_points || k + 1 == values.size())
+        throw NumericalError("at " + swept + " = " + number_text(values[k]) + ": " + e.what() +
+                             (k > 0 ? " (and at every value before)" : ""));
+    }
+  }
   std::vector<std::pair<std::string, std::string>> metadata;
   for (const OperatingParameter& p : base.parameters)
     metadata.emplace_back("at." + p.name, number_text(p.value));

@@ -16,6 +16,11 @@
 ///   crossing with real = 0, imag = +-omega), `branch` (1-based), `real`, `imag` (1/s),
 ///   `freq_hz` (|lambda|/2pi), `damping` (-Re/|lambda|), `dominant_states`.
 /// - `crossings`: core/axis_crossing.hpp (the schema ase-flutter writes too).
+/// - `failed_points` (operating-point sweeps, dense): the points where the model could not be
+///   linearized (a rotor trim that does not converge), left out of `branches`: the swept
+///   parameter, `point` (`grid`, or `refined` for a refinement or crossing trial point) and
+///   `error` (the message, naming the point and the trim residual); metadata `failed_points`
+///   counts them. Tracked sweeps stop at such a point with the error naming it.
 /// - `zeros` (gain loci only): the open-loop transmission zeros where branches end as
 ///   |gain| -> infinity, columns `real`, `imag`, `freq_hz`, `damping`.
 /// Metadata: parameter, start, step, stop, logarithmic, feedback or the fixed operating point

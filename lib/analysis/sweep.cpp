@@ -5,6 +5,7 @@
 #include <cmath>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <numeric>
 #include <optional>
 
@@ -32,6 +33,7 @@ struct Point {
   EigenDecomposition d;
   std::vector<std::string> labels;
   bool refined = false;
+  bool failed = false;  ///< A(p) threw NumericalError (skip_failed_points): no values
 };
 
 std::vector<std::string> reorder_labels(const std::vector<std::string>& labels,
@@ -53,8 +55,30 @@ void reorder_point(Point& pt, const std::vector<int>& order) {
 
 class Engine {
  public:
-  Engine(const StateMatrixFunction& f, const SweepOptions& o, int threads)
-      : f_(f), o_(o), threads_(threads) {}
+  Engine(const StateMatrixFunction& f, const SweepOptions& o, int threads, bool ascending)
+      : f_(f), o_(o), threads_(threads), ascending_(ascending) {}
+
+  /// evaluate(), or with skip_failed_points a point marked failed (and recorded) when A(p)
+  /// throws NumericalError. Safe on the worker threads.
+  Point evaluate_or_fail(double p, bool with_labels, bool refinement) {
+    if (!o_.skip_failed_points) return evaluate(p, with_labels);
+    try {
+      return evaluate(p, with_labels);
+    } catch (const NumericalError& e) {
+      ++evaluations_;
+      const std::lock_guard<std::mutex> lock(failed_mutex_);
+      failed_.push_back({p, e.what(), refinement});
+      Point pt;
+      pt.p = p;
+      pt.failed = true;
+      return pt;
+    }
+  }
+
+  /// The first recorded failure (for the message when no grid point evaluates).
+  std::string first_failure() const {
+    return failed_.empty() ? std::string() : failed_.front().message;
+  }
 
   Point evaluate(double p, bool with_labels) {
     const Matrix A = f_(p);
@@ -91,18 +115,20 @@ class Engine {
                                        std::size_t end) {
     std::vector<Point> out(end - begin);
     parallel_for(end - begin, threads_,
-                 [&](std::size_t i) { out[i] = evaluate(params[begin + i], true); });
+                 [&](std::size_t i) { out[i] = evaluate_or_fail(params[begin + i], true, false); });
     midpoints_.clear();
     if (o_.max_refinement_depth <= 0) return out;
     std::vector<double> mids;
+    const Point* left = &last_;  // the last point that evaluated
     for (std::size_t i = 0; i < out.size(); ++i) {
-      const Point& left = i == 0 ? last_ : out[i - 1];
-      if (ambiguous(left.d, out[i].d, match_branches(left.d, out[i].d, o_.tracking)))
-        mids.push_back(midpoint(left.p, out[i].p));
+      if (out[i].failed) continue;
+      if (ambiguous(left->d, out[i].d, match_branches(left->d, out[i].d, o_.tracking)))
+        mids.push_back(midpoint(left->p, out[i].p));
+      left = &out[i];
     }
     std::vector<Point> points(mids.size());
     parallel_for(mids.size(), threads_,
-                 [&](std::size_t i) { points[i] = evaluate(mids[i], true); });
+                 [&](std::size_t i) { points[i] = evaluate_or_fail(mids[i], true, true); });
     for (auto& pt : points) midpoints_.emplace(pt.p, std::move(pt));
     return out;
   }
@@ -129,6 +155,11 @@ class Engine {
     std::vector<int> direct = track(last_, right);
     if (depth < o_.max_refinement_depth && ambiguous(last_.d, right.d, direct)) {
       Point mid = evaluated_midpoint(last_.p, right.p);
+      if (mid.failed) {  // the interval stays as it is (the failure is recorded)
+        reorder_point(right, direct);
+        settle(std::move(right));
+        return;
+      }
       mid.refined = true;
       const std::vector<int> to_mid = track(last_, mid);
       Point mid_tracked = mid;
@@ -173,6 +204,10 @@ class Engine {
                      [](const auto& a, const auto& b) { return a.first < b.first; });
     for (auto& [sequence, c] : found_) r.crossings.push_back(c);
     r.evaluations = evaluations_;
+    r.failed = std::move(failed_);
+    std::stable_sort(r.failed.begin(), r.failed.end(), [&](const FailedPoint& a, const FailedPoint& b) {
+      return ascending_ ? a.parameter < b.parameter : a.parameter > b.parameter;
+    });
     return r;
   }
 
@@ -185,7 +220,7 @@ class Engine {
       midpoints_.erase(it);
       return pt;
     }
-    return evaluate(pm, true);
+    return evaluate_or_fail(pm, true, true);
   }
 
   static bool has_vectors(const Point& pt, const std::vector<int>& which) {
@@ -332,7 +367,8 @@ class Engine {
       // Converged: successive estimates agree to the tolerance.
       if (it > 0 && std::abs(pm - previous) <= o_.crossing_tolerance * scale) break;
       previous = pm;
-      Point mid = evaluate(pm, false);
+      Point mid = evaluate_or_fail(pm, false, true);
+      if (mid.failed) break;  // the bracket reached so far (the failure is recorded)
       const std::vector<int> order = track(lo, mid);
       reorder_point(mid, order);
       const std::complex<double> z = mid.d.values(b);
@@ -387,7 +423,10 @@ class Engine {
   const StateMatrixFunction& f_;
   const SweepOptions& o_;
   const int threads_;
+  const bool ascending_;
   Eigen::Index n_ = -1;
+  std::mutex failed_mutex_;
+  std::vector<FailedPoint> failed_;
   std::atomic<std::size_t> evaluations_{0};
   Point last_;
   std::vector<double> params_;
@@ -407,14 +446,23 @@ SweepResult sweep_eigenvalues(const StateMatrixFunction& state_matrix,
                               const std::vector<double>& parameters, const SweepOptions& options) {
   detail::check_sweep_values(parameters);
   const int threads = thread_count(options.threads);
-  Engine engine(state_matrix, options, threads);
-  engine.start(engine.evaluate(parameters[0], true));
+  const bool ascending = parameters.size() < 2 || parameters[1] > parameters[0];
+  Engine engine(state_matrix, options, threads, ascending);
   const std::size_t total = parameters.size();
+  // The first point that evaluates numbers the branches (every point when failures propagate).
+  std::size_t first = 0;
+  Point start = engine.evaluate_or_fail(parameters[0], true, false);
+  while (start.failed && ++first < total) start = engine.evaluate_or_fail(parameters[first], true, false);
+  if (start.failed)
+    throw NumericalError("sweep: none of the " + std::to_string(total) +
+                         " points could be evaluated; the first: " + engine.first_failure());
+  engine.start(std::move(start));
   const std::size_t chunk = static_cast<std::size_t>(std::max(2 * threads, 1));
-  for (std::size_t begin = 1; begin < total; begin += chunk) {
+  for (std::size_t begin = first + 1; begin < total; begin += chunk) {
     const std::size_t end = std::min(total, begin + chunk);
     std::vector<Point> points = engine.evaluate_parallel(parameters, begin, end);
-    for (auto& pt : points) engine.advance(std::move(pt), 0);
+    for (auto& pt : points)
+      if (!pt.failed) engine.advance(std::move(pt), 0);
     engine.run_searches();
     if (options.progress) options.progress(end, total);
   }

@@ -56,6 +56,13 @@ struct SweepOptions {
   double axis_tolerance = 1e-12;
   TrackingOptions tracking;
   EigenvalueLabeler labeler;  ///< empty: SweepResult::labels stays empty
+  /// A point where A(p) throws NumericalError (an operating point whose trim does not
+  /// converge) is recorded in SweepResult::failed and left out, and the sweep goes on: branches
+  /// are tracked from the previous point to the next one, a failed refinement midpoint ends the
+  /// refinement of its interval, a failed trial point ends its crossing search with the bracket
+  /// reached. When no grid point can be evaluated, NumericalError naming the first failure.
+  /// Off: the first exception propagates (other exceptions always do).
+  bool skip_failed_points = false;
   /// Called on the calling thread after each chunk: (points done, points total on the grid).
   std::function<void(std::size_t, std::size_t)> progress;
 };
@@ -72,6 +79,13 @@ struct Crossing {
   double bracket_high = 0.0;  ///< final bracket end on the other side
 };
 
+/// A point of a sweep where A(p) could not be evaluated (SweepOptions::skip_failed_points).
+struct FailedPoint {
+  double parameter = 0.0;
+  std::string message;  ///< what A(p) threw
+  bool refinement = false;  ///< a refinement midpoint or crossing trial point, not a grid value
+};
+
 /// Tracked eigenvalues. Branch b is eigenvalue b of the first point (ordered by |Im|, Im > 0
 /// first, then Re) and is followed through the sweep; complex pairs give two branches.
 struct SweepResult {
@@ -82,6 +96,7 @@ struct SweepResult {
   std::vector<std::vector<std::string>> labels;
   std::vector<Crossing> crossings;  ///< in sweep order
   std::size_t evaluations = 0;      ///< calls of A(p), including refinement and bisection
+  std::vector<FailedPoint> failed;  ///< in sweep order (skip_failed_points); not in `parameters`
 };
 
 /// Sweeps A(p) over `parameters` (monotonic, at least one value). Points are decomposed in

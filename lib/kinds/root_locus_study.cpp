@@ -120,6 +120,9 @@ std::string RootLocusStudyResult::summary() const {
   std::string s = std::to_string(cases) + " cases, " + std::to_string(crossings) +
                   " crossing(s) of the imaginary axis";
   if (failed > 0) s += ", " + std::to_string(failed) + " failed (see the error column)";
+  if (failed_points > 0)
+    s += ", " + std::to_string(failed_points) +
+         " operating point(s) that did not linearize left out (failed_point rows)";
   return s;
 }
 
@@ -221,6 +224,16 @@ RootLocusStudyResult root_locus_study(const std::filesystem::path& file, int thr
       continue;
     }
     const SweepResult& r = results[i];
+    for (const FailedPoint& fp : r.failed) {  // a point where the model did not linearize
+      ++out.failed_points;
+      std::vector<TableCell> w = head;
+      w.emplace_back(std::string("failed_point"));
+      w.emplace_back();
+      w.emplace_back(fp.parameter);
+      for (int k = 0; k < 5; ++k) w.emplace_back();
+      w.emplace_back(fp.message);
+      t.add_row(std::move(w));
+    }
     for (const auto& x : r.crossings) {
       ++out.crossings;
       row("crossing", x.branch + 1, x.parameter, {0.0, x.omega},
@@ -234,7 +247,8 @@ RootLocusStudyResult root_locus_study(const std::filesystem::path& file, int thr
   out.document.metadata = {{"study", f},
                            {"parameter", range.name},
                            {"cases", std::to_string(out.cases)},
-                           {"failed", std::to_string(out.failed)}};
+                           {"failed", std::to_string(out.failed)},
+                           {"failed_points", std::to_string(out.failed_points)}};
   out.document.tables.push_back(std::move(t));
   return out;
 }

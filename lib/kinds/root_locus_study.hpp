@@ -32,12 +32,15 @@ struct RootLocusRequest {
 RootLocusResult root_locus(const RootLocusRequest& request);
 
 /// A study's outcome: one table `cases`, rows in case order: a `crossing` row per crossing, one
-/// `least_damped` row per case, an `error` row for a case that failed. Columns: case, model,
+/// `least_damped` row per case, an `error` row for a case that failed, a `failed_point` row
+/// (value = the parameter, error = the message) for each point of an operating-point sweep
+/// where the model could not be linearized (the case goes on). Columns: case, model,
 /// feedback (gain studies), one column per `at` dimension, parameter, row, branch, value, real,
 /// imag, freq_hz, damping, direction (to_unstable | to_stable), error.
 struct RootLocusStudyResult {
   ResultDocument document;
   std::size_t cases = 0, crossings = 0, failed = 0;
+  std::size_t failed_points = 0;  ///< failed_point rows over all cases
   /// One line for a tool's stderr: cases, crossings, failures.
   std::string summary() const;
 };

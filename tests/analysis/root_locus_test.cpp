@@ -7,7 +7,10 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "asekit/analysis/relinearizable.hpp"
+#include "asekit/analysis/sweep.hpp"
 #include "asekit/core/error.hpp"
+#include "asekit/core/sweep_range.hpp"
 
 namespace ase {
 namespace {
@@ -97,6 +100,79 @@ TEST(RootLocus, FeedbackTextAndErrors) {
   EXPECT_THROW(
       gain_root_locus(plant, loop, parse_sweep_range("gain=0:1:2", false, "--sweep"), "", o),
       InputError);
+}
+
+// Issue 15, found when tried: a rotor operating-point sweep whose trim failed at one point
+// stopped the whole sweep without naming the point. A model that cannot be linearized at
+// rotor_speed = 30 (NumericalError, as trim_rotor's "did not converge" is reported) must give
+// the other points, the failed one in the table failed_points with the value and the message.
+class FailsAtOnePoint : public RelinearizableModel {
+ public:
+  std::vector<std::string> parameters() const override { return {"rotor_speed"}; }
+  OperatingPoint nominal() const override {
+    OperatingPoint op;
+    op.set("rotor_speed", 10.0, "rad/s");
+    return op;
+  }
+  StateSpace linearize(const OperatingPoint& op) const override {
+    const double w = op.require("rotor_speed");
+    if (w == 30.0) throw NumericalError("model.yaml: trim did not converge (CT off by 1e-3)");
+    Matrix A(2, 2);  // x'' + 0.1 x' + w^2 x = 0: eigenvalues -0.05 +- j sqrt(w^2 - 0.0025)
+    A << 0, 1, -w * w, -0.1;
+    return StateSpace::without_disturbances(A, Matrix::Zero(2, 1), Matrix::Zero(1, 2),
+                                            Matrix::Zero(1, 1), default_signals("x", 2),
+                                            default_signals("u", 1), default_signals("y", 1));
+  }
+};
+
+TEST(RootLocus, OperatingSweepRecordsAFailedPointAndGoesOn) {
+  const auto model = std::make_shared<const FailsAtOnePoint>();
+  const SweepRange range = parse_sweep_range("rotor_speed=10:10:50", false, "--sweep");
+  RootLocusOptions o;
+  o.threads = 1;
+  o.refine_depth = 0;
+  const RootLocusResult r = operating_root_locus(model, range, {}, o);
+  EXPECT_THAT(r.sweep.parameters, ElementsAre(10.0, 20.0, 40.0, 50.0));
+  ASSERT_EQ(r.sweep.failed.size(), 1u);
+  EXPECT_EQ(r.sweep.failed[0].parameter, 30.0);
+  EXPECT_THAT(r.sweep.failed[0].message, HasSubstr("at rotor_speed = 30: model.yaml: trim did not converge"));
+  for (Eigen::Index k = 0; k < r.sweep.eigenvalues.rows(); ++k) {
+    const double w = r.sweep.parameters[static_cast<std::size_t>(k)];
+    EXPECT_NEAR(std::abs(r.sweep.eigenvalues(k, 0)), w, 1e-9 * w);
+  }
+  const ResultTable* failed = nullptr;
+  for (const ResultTable& t : r.document.tables)
+    if (t.name == "failed_points") failed = &t;
+  ASSERT_NE(failed, nullptr);
+  EXPECT_THAT(names(*failed), ElementsAre("rotor_speed", "point", "error"));
+  ASSERT_EQ(failed->rows.size(), 1u);
+  EXPECT_EQ(number(*failed, 0, "rotor_speed"), 30.0);
+  EXPECT_EQ(text(*failed, 0, "point"), "grid");
+  EXPECT_THAT(text(*failed, 0, "error"), HasSubstr("CT off by 1e-3"));
+  EXPECT_THAT(r.summary(), HasSubstr("1 point(s) failed"));
+  EXPECT_THAT(r.summary(), HasSubstr("at rotor_speed = 30"));
+}
+
+TEST(RootLocus, FailedFirstPointAndAllPointsFailed) {
+  const auto model = std::make_shared<const FailsAtOnePoint>();
+  RootLocusOptions o;
+  o.threads = 2;
+  const RootLocusResult r =
+      operating_root_locus(model, parse_sweep_range("rotor_speed=30:10:60", false, "--sweep"), {}, o);
+  EXPECT_EQ(r.sweep.parameters.front(), 40.0);
+  ASSERT_EQ(r.sweep.failed.size(), 1u);
+  EXPECT_THAT(
+      [&] { operating_root_locus(model, parse_sweep_range("rotor_speed=30:10:30", false, "--sweep"), {}, o); },
+      ::testing::ThrowsMessage<NumericalError>(HasSubstr("at rotor_speed = 30")));
+  // The sweep engine alone: without skip_failed_points the error propagates as before.
+  const auto a_of_p = operating_point_state_matrix(model, "rotor_speed");
+  EXPECT_THROW(sweep_eigenvalues(a_of_p, {20.0, 30.0, 40.0}), NumericalError);
+  SweepOptions so;
+  so.skip_failed_points = true;
+  const SweepResult s = sweep_eigenvalues(a_of_p, {40.0, 30.0, 20.0, 10.0}, so);
+  EXPECT_THAT(s.parameters, ElementsAre(40.0, 20.0, 10.0));
+  ASSERT_EQ(s.failed.size(), 1u);
+  EXPECT_FALSE(s.failed[0].refinement);
 }
 
 }  // namespace
