@@ -14,6 +14,31 @@ void sample_trim_at_linearization_azimuths(RotorSpec& spec) {
   o.azimuth_stations = n;
 }
 
+void add_trim_to_operating_point(OperatingPoint& op, const RotorModel& model, const RotorTrim& rt) {
+  // Inputs at trim (OpenFAST's u_op): collective and cyclic pitch, individual pitches, torque.
+  const SignalList& inputs = model.inputs();
+  for (size_t i = 0; i < inputs.size() && static_cast<Eigen::Index>(i) < rt.trim.u.size(); ++i)
+    op.set("trim_" + inputs[i].name, rt.trim.u(static_cast<Eigen::Index>(i)), inputs[i].unit);
+  // Period averages of the first-order states (the dynamic-inflow states lambda_0, lambda_1c,
+  // lambda_1s with Pitt-Peters) over the stations of the orbit (OpenFAST's x_op, averaged).
+  const SignalList& states = model.states();
+  const size_t stations = rt.trim.orbit.size() / 2;
+  for (size_t j = 0; j < states.size() && stations > 0; ++j) {
+    if (states[j].derivative_order != 1 || states[j].frame != Frame::fixed) continue;
+    double sum = 0.0;
+    for (size_t k = 0; k < rt.trim.orbit.size(); k += 2) sum += rt.trim.orbit[k](static_cast<Eigen::Index>(j));
+    op.set("trim_" + states[j].name, sum / static_cast<double>(stations), states[j].unit);
+  }
+  if (!rt.trim.history.empty()) {
+    op.set("trim_target_residual", rt.trim.history.back().target_residual, "");
+    op.set("trim_periodicity_residual", rt.trim.history.back().periodicity_residual, "");
+  }
+  std::string variables;
+  for (const std::string& v : rt.trim.variables) variables += (variables.empty() ? "" : ",") + v;
+  op.set_info("trim_variables", variables);
+  op.set_info("trim", rt.trim.converged ? "converged" : "not converged: " + rt.trim.message);
+}
+
 PeriodicStateSpace linearize_trimmed_rotor(const RotorSpec& spec, const RotorTrim& rt,
                                            const LinearizationOptions& options) {
   const size_t n = static_cast<size_t>(spec.azimuths);
@@ -30,6 +55,7 @@ PeriodicStateSpace linearize_trimmed_rotor(const RotorSpec& spec, const RotorTri
   for (size_t k = 0; k < 2 * n; ++k) {
     const double psi = two_pi * static_cast<double>(k) / static_cast<double>(2 * n);
     StateSpace s = linearize(model, psi / two_pi * T, rt.trim.orbit[k], rt.trim.u, w, options);
+    add_trim_to_operating_point(s.operating_point(), model, rt);
     (k % 2 == 0 ? at_stations : at_midpoints).push_back(std::move(s));
     (k % 2 == 0 ? psi_stations : psi_midpoints).push_back(psi);
   }
