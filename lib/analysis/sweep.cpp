@@ -205,9 +205,10 @@ class Engine {
     for (auto& [sequence, c] : found_) r.crossings.push_back(c);
     r.evaluations = evaluations_;
     r.failed = std::move(failed_);
-    std::stable_sort(r.failed.begin(), r.failed.end(), [&](const FailedPoint& a, const FailedPoint& b) {
-      return ascending_ ? a.parameter < b.parameter : a.parameter > b.parameter;
-    });
+    std::stable_sort(r.failed.begin(), r.failed.end(),
+                     [&](const FailedPoint& a, const FailedPoint& b) {
+                       return ascending_ ? a.parameter < b.parameter : a.parameter > b.parameter;
+                     });
     return r;
   }
 
@@ -452,7 +453,8 @@ SweepResult sweep_eigenvalues(const StateMatrixFunction& state_matrix,
   // The first point that evaluates numbers the branches (every point when failures propagate).
   std::size_t first = 0;
   Point start = engine.evaluate_or_fail(parameters[0], true, false);
-  while (start.failed && ++first < total) start = engine.evaluate_or_fail(parameters[first], true, false);
+  while (start.failed && ++first < total)
+    start = engine.evaluate_or_fail(parameters[first], true, false);
   if (start.failed)
     throw NumericalError("sweep: none of the " + std::to_string(total) +
                          " points could be evaluated; the first: " + engine.first_failure());

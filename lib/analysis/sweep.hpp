@@ -82,7 +82,7 @@ struct Crossing {
 /// A point of a sweep where A(p) could not be evaluated (SweepOptions::skip_failed_points).
 struct FailedPoint {
   double parameter = 0.0;
-  std::string message;  ///< what A(p) threw
+  std::string message;      ///< what A(p) threw
   bool refinement = false;  ///< a refinement midpoint or crossing trial point, not a grid value
 };
 

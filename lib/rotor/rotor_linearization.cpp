@@ -26,7 +26,8 @@ void add_trim_to_operating_point(OperatingPoint& op, const RotorModel& model, co
   for (size_t j = 0; j < states.size() && stations > 0; ++j) {
     if (states[j].derivative_order != 1 || states[j].frame != Frame::fixed) continue;
     double sum = 0.0;
-    for (size_t k = 0; k < rt.trim.orbit.size(); k += 2) sum += rt.trim.orbit[k](static_cast<Eigen::Index>(j));
+    for (size_t k = 0; k < rt.trim.orbit.size(); k += 2)
+      sum += rt.trim.orbit[k](static_cast<Eigen::Index>(j));
     op.set("trim_" + states[j].name, sum / static_cast<double>(stations), states[j].unit);
   }
   if (!rt.trim.history.empty()) {

@@ -23,7 +23,8 @@ void sample_trim_at_linearization_azimuths(RotorSpec& spec);
 /// (the trimmed inputs and parameters, comma-separated) and `trim` (converged or the message).
 /// Trimmed parameters (shaft_angle) and the trimmed inflow (inflow_ratio, axial_induction) are
 /// already parameters of the model's operating point. Names are identifiers (MAT struct fields).
-void add_trim_to_operating_point(OperatingPoint& op, const RotorModel& model, const RotorTrim& trim);
+void add_trim_to_operating_point(OperatingPoint& op, const RotorModel& model,
+                                 const RotorTrim& trim);
 
 /// Linearizes the trimmed rotor at the `azimuths` stations psi_k = 2 pi k / N of its orbit
 /// (sampled by sample_trim_at_linearization_azimuths) and, to check that the stations resolve

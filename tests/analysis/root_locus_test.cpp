@@ -135,7 +135,8 @@ TEST(RootLocus, OperatingSweepRecordsAFailedPointAndGoesOn) {
   EXPECT_THAT(r.sweep.parameters, ElementsAre(10.0, 20.0, 40.0, 50.0));
   ASSERT_EQ(r.sweep.failed.size(), 1u);
   EXPECT_EQ(r.sweep.failed[0].parameter, 30.0);
-  EXPECT_THAT(r.sweep.failed[0].message, HasSubstr("at rotor_speed = 30: model.yaml: trim did not converge"));
+  EXPECT_THAT(r.sweep.failed[0].message,
+              HasSubstr("at rotor_speed = 30: model.yaml: trim did not converge"));
   for (Eigen::Index k = 0; k < r.sweep.eigenvalues.rows(); ++k) {
     const double w = r.sweep.parameters[static_cast<std::size_t>(k)];
     EXPECT_NEAR(std::abs(r.sweep.eigenvalues(k, 0)), w, 1e-9 * w);
@@ -157,12 +158,15 @@ TEST(RootLocus, FailedFirstPointAndAllPointsFailed) {
   const auto model = std::make_shared<const FailsAtOnePoint>();
   RootLocusOptions o;
   o.threads = 2;
-  const RootLocusResult r =
-      operating_root_locus(model, parse_sweep_range("rotor_speed=30:10:60", false, "--sweep"), {}, o);
+  const RootLocusResult r = operating_root_locus(
+      model, parse_sweep_range("rotor_speed=30:10:60", false, "--sweep"), {}, o);
   EXPECT_EQ(r.sweep.parameters.front(), 40.0);
   ASSERT_EQ(r.sweep.failed.size(), 1u);
   EXPECT_THAT(
-      [&] { operating_root_locus(model, parse_sweep_range("rotor_speed=30:10:30", false, "--sweep"), {}, o); },
+      [&] {
+        operating_root_locus(model, parse_sweep_range("rotor_speed=30:10:30", false, "--sweep"), {},
+                             o);
+      },
       ::testing::ThrowsMessage<NumericalError>(HasSubstr("at rotor_speed = 30")));
   // The sweep engine alone: without skip_failed_points the error propagates as before.
   const auto a_of_p = operating_point_state_matrix(model, "rotor_speed");

@@ -110,14 +110,14 @@ TEST(Mbc, NamesAreSelectableOneByOne) {
   Matrix c = Matrix::Zero(2 * n, n);
   c.topRows(n) = Matrix::Identity(n, n);
   c.bottomRows(n) = 2.0 * Matrix::Identity(n, n);
-  const StateSpace r = StateSpace::without_disturbances(-Matrix::Identity(n, n), Matrix::Identity(n, n), c,
-                                                        Matrix::Zero(2 * n, n), xs, us, ys);
+  const StateSpace r = StateSpace::without_disturbances(
+      -Matrix::Identity(n, n), Matrix::Identity(n, n), c, Matrix::Zero(2 * n, n), xs, us, ys);
   const StateSpace m = mbc(r, 0.3, 2.0);
   std::vector<std::string> names;
   for (const Signal& s : m.outputs()) names.push_back(s.name);
-  const std::vector<std::string> expected = {"flap_moment.collective", "flap_moment.cos1", "flap_moment.sin1",
-                                             "blade_root_shear.collective", "blade_root_shear.cos1",
-                                             "blade_root_shear.sin1"};
+  const std::vector<std::string> expected = {
+      "flap_moment.collective",      "flap_moment.cos1",      "flap_moment.sin1",
+      "blade_root_shear.collective", "blade_root_shear.cos1", "blade_root_shear.sin1"};
   EXPECT_EQ(names, expected);
   EXPECT_EQ(m.inputs()[1].name, "pitch.cos1");
   for (const std::string& name : expected) {

@@ -63,7 +63,8 @@ TEST(RotorTrimOperatingPoint, ExportedModelsCarryTheTrimSolution) {
       const auto yaml = dir / "plant.yaml";
       write_model(read, yaml);
       const AnyModel again = read_model(yaml);
-      expect_trim(std::get<PeriodicStateSpace>(again).reference().operating_point(), t, yaml.string());
+      expect_trim(std::get<PeriodicStateSpace>(again).reference().operating_point(), t,
+                  yaml.string());
     }
   }
 }
