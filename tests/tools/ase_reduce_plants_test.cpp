@@ -149,7 +149,7 @@ TEST(AseReducePlants, MbcAveragedRotor) {
       averaged_rotor(test::source_dir() / "models/ground_resonance/rotor.yaml", dir);
   const StateSpace full = read_state_space(avg);
   ASSERT_EQ(full.num_states(), 20);
-  const std::string loads = " --outputs 'thrust,CT,torque,hub_*,flap_moment_*'";
+  const std::string loads = " --outputs 'thrust,CT,torque,hub_*,flap_moment.*'";
   auto j = reduce_json(quoted(avg) + loads + " --order 5 -o " + quoted(dir / "r5.yaml"));
   ASSERT_FALSE(j.empty());
   EXPECT_LE(j.at("error_hinf").get<double>(), j.at("bound").get<double>() * (1 + 1e-8));

@@ -10,6 +10,7 @@
 #include <variant>
 
 #include "asekit/io/model_file.hpp"
+#include "support/result_json.hpp"
 #include "support/test_support.hpp"
 
 namespace ase {
@@ -22,7 +23,9 @@ const OperatingParameter* find_parameter(const OperatingPoint& op, const std::st
 }
 
 void expect_trim(const OperatingPoint& op, const nlohmann::json& trim, const std::string& file) {
-  for (const auto& [name, value] : trim["trim_variables"].items()) {
+  for (const auto& row : test::table_rows(trim, "trim_variables")) {
+    const std::string name = row["variable"].get<std::string>();
+    const nlohmann::json& value = row["value"];
     const OperatingParameter* p = find_parameter(op, "trim_" + name);
     ASSERT_NE(p, nullptr) << file << ": no trim_" << name;
     EXPECT_NEAR(p->value, value.get<double>(), 1e-10 * std::max(1.0, std::abs(value.get<double>())))
@@ -48,7 +51,7 @@ TEST(RotorTrimOperatingPoint, ExportedModelsCarryTheTrimSolution) {
   const auto trim = test::run_tool("ase-trim", "--format json " + model.string());
   ASSERT_EQ(trim.exit_code, 0) << trim.err;
   const auto t = nlohmann::json::parse(trim.out);
-  ASSERT_EQ(t["trim_variables"].size(), 3u) << trim.out;
+  ASSERT_EQ(test::table_rows(t, "trim_variables").size(), 3u) << trim.out;
 
   for (const char* ext : {".mat", ".json"}) {
     const auto file = dir / (std::string("plant") + ext);
