@@ -65,8 +65,9 @@ int main(int argc, char** argv) {
   CLI::App app{"Converts a model file to another exchange format, chosen by the extension of -o.\n"
                "Readable:" + format_list(false) + "\nWritable:" + format_list(true) + "\n"};
   app.name("ase-export");
-  ase::tool::setup_app(app, "ase-export models/nrel5mw_parked/nrel5mw_parked.lin -o turbine.mat "
-                            "--outputs 'ED*'");
+  // (The parked turbine has no outputs: the example selects the oscillator's accelerations.)
+  ase::tool::setup_app(app, "ase-export models/two_dof_oscillator/two_dof_oscillator.yaml -o "
+                            "oscillator.mat --outputs 'acc*'");
   std::vector<std::string> inputs;
   std::string output, in_sel, out_sel, dist_sel;
   bool quiet = false, first_order = false;
@@ -84,7 +85,7 @@ int main(int argc, char** argv) {
   app.add_flag("--state-space", first_order,
                "write the first-order form x' = A x + B u + G w (converts a second-order model, "
                "state order [q; q'])");
-  app.add_flag("-q,--quiet", quiet, "no summary line");
+  app.add_flag("-q,--quiet", quiet, "no summary line on stderr");
   return ase::tool::run(app, argc, argv, [&] {
     std::vector<std::filesystem::path> paths(inputs.begin(), inputs.end());
     const ModelFormat& target = format_for(output, true);  // fail before reading large inputs
@@ -95,7 +96,7 @@ int main(int argc, char** argv) {
                           inputs.front());
     write_model(model, output);
     if (!quiet)
-      std::cout << "ase-export: wrote " << output << " (" << target.name << "): " << summary(model)
+      std::cerr << "ase-export: wrote " << output << " (" << target.name << "): " << summary(model)
                 << "\n";
   });
 }

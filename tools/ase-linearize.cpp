@@ -38,7 +38,7 @@ int main(int argc, char** argv) {
   app.add_option("--fd-step", fd_step,
                  "relative central-difference step for every variable (default 6e-6: h = step "
                  "max(1, |value|)); implies --finite-differences")
-      ->check(CLI::PositiveNumber);
+      ->check(ase::tool::positive_number());
   app.add_option("--fd-steps", fd_steps,
                  "absolute steps of named states, inputs or disturbances, e.g. "
                  "beta_1=1e-5,theta0=1e-6 (the others keep the relative step); implies "

@@ -33,9 +33,9 @@ int main(int argc, char** argv) {
   double duration = 0, dt = 0;
   bool no_trim = false;
   app.add_option("MODEL", model_path, "rotor model file")->required();
-  app.add_option("--time", duration, "simulated time, s")->required()->check(CLI::PositiveNumber);
+  app.add_option("--time", duration, "simulated time, s")->required()->check(ase::tool::positive_number());
   app.add_option("--output-step", dt, "output interval, s (default: 1/72 revolution)")
-      ->check(CLI::PositiveNumber);
+      ->check(ase::tool::positive_number());
   app.add_option("--input", input,
                  "input and disturbance steps from t = 0, e.g. theta0=0.01,w_gust=2");
   app.add_option("--at", at, "operating-point overrides");

@@ -22,7 +22,7 @@ tracks = {}
 for r in rows:
     t = tracks.setdefault(int(r["track"]), {"avg": [], "floquet": [], "labels": []})
     key = "floquet" if r["method"].startswith("floquet") else "avg"
-    t[key].append((float(r[param]), float(r["freq_hz"]), float(r["damping"]), r["low_confidence"] == "1"))
+    t[key].append((float(r[param]), float(r["freq_hz"]), float(r["damping"]), r["low_confidence"] == "true"))
     if key == "avg":  # the track's label: its most frequent leading DOF, share dropped
         t["labels"].append(r["dominant_dofs"].split(";")[0].rsplit(" ", 1)[0])
 for t in tracks.values():

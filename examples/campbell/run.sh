@@ -56,7 +56,7 @@ for om in sorted({float(r["rotor_speed"]) for r in rows}):
 # Every Floquet row sits on the track of the averaged mode with its eigenvalue (isotropic rotor).
 for f in (r for r in rows if r["method"] == "floquet-mbc"):
     mates = [a for a in avg if a["track"] == f["track"] and a["rotor_speed"] == f["rotor_speed"]]
-    if len(mates) != 1 or abs(lam(f) - lam(mates[0])) > 1e-6 * abs(lam(f)) or f["low_confidence"] != "0":
+    if len(mates) != 1 or abs(lam(f) - lam(mates[0])) > 1e-6 * abs(lam(f)) or f["low_confidence"] != "false":
         fail.append(f"Floquet row {f['dominant_dofs']} at {f['rotor_speed']} (track {f['track']}) not on its track")
 # Ground resonance: the unstable rows are the regressive lag mode on one track, at the high rotor
 # speeds, near the body frequency (Coleman: the regressive lag frequency (1 - nu_z) Omega meets it).

@@ -43,7 +43,7 @@ goland="$root/models/goland_wing/aeroelastic.yaml"
 "$bin/ase-flutter" "$goland" --sweep velocity=100:5:170 --method ss --format json -q \
   -o "$out/goland_flutter.json"
 /usr/bin/python3 -c 'import json, sys
-c = [x for x in json.load(open(sys.argv[1]))["crossings"] if x["kind"] == "flutter"][0]
+c = [x for x in json.load(open(sys.argv[1]))["tables"]["crossings"]["rows"] if x["kind"] == "flutter"][0]
 print("Goland wing flutter: %.2f m/s at %.2f rad/s (Goland: 137.2 m/s, 70.7 rad/s)" % (c["value"], c["omega"]))' \
   "$out/goland_flutter.json"
 
@@ -83,7 +83,7 @@ assert all(float(r["damping"]) > 0 for r in rows), "the trimmed rotor should be 
 PY
 /usr/bin/python3 - "$out/goland_flutter.json" <<'PY'
 import json, sys
-flutter = [c for c in json.load(open(sys.argv[1]))["crossings"] if c["kind"] == "flutter"]
+flutter = [c for c in json.load(open(sys.argv[1]))["tables"]["crossings"]["rows"] if c["kind"] == "flutter"]
 assert flutter, "no flutter crossing found"
 assert abs(flutter[0]["value"] - 137.2) < 0.02 * 137.2, flutter[0]
 assert abs(flutter[0]["omega"] - 70.7) < 0.02 * 70.7, flutter[0]

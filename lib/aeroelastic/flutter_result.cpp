@@ -30,4 +30,25 @@ std::vector<AxisCrossing> axis_crossings(const FlutterSweep& sweep) {
   return out;
 }
 
+std::vector<ResultTable> flutter_tables(const FlutterSweep& s) {
+  const std::string unit = s.param == "velocity"  ? "m/s"
+                           : s.param == "density" ? "kg/m^3"
+                           : s.param == "altitude" ? "m"
+                                                   : "";
+  ResultTable t("points", {{s.param, unit},
+                           {"branch", ""},
+                           {"freq_hz", "Hz"},
+                           {"freq_damped_hz", "Hz"},
+                           {"damping", ""},
+                           {"real", "1/s"},
+                           {"imag", "1/s"}});
+  for (std::size_t p = 0; p < s.parameters.size(); ++p)
+    for (Eigen::Index b = 0; b < s.eigenvalues.cols(); ++b) {
+      const std::complex<double> l = s.eigenvalues(static_cast<Eigen::Index>(p), b);
+      t.add_row({s.parameters[p], static_cast<long long>(b + 1), natural_frequency_hz(l),
+                 damped_frequency_hz(l), damping_ratio(l), l.real(), l.imag()});
+    }
+  return {std::move(t), crossing_table(axis_crossings(s), unit)};
+}
+
 }  // namespace ase

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "asekit/core/axis_crossing.hpp"
+#include "asekit/core/result_table.hpp"
 #include "asekit/core/state_space.hpp"
 
 namespace ase {
@@ -38,6 +39,15 @@ struct FlutterSweep {
 /// `crossings`): parameter = FlutterCrossing::param, 1-based branch, branch_name from
 /// branch_names (when there is one), direction, kind; no bracket.
 std::vector<AxisCrossing> axis_crossings(const FlutterSweep& sweep);
+
+/// The sweep as result tables (core/result_table.hpp), written by io/result_writer.hpp:
+/// `points`, one row per parameter value and branch in sweep order, columns <param> (velocity
+/// m/s, density kg/m^3 or altitude m), branch (1-based), freq_hz = |lambda| / 2 pi (Hz),
+/// freq_damped_hz = |Im lambda| / 2 pi (Hz), damping = -Re lambda / |lambda|, real, imag
+/// (1/s), the vocabulary of docs/tools.md; then `crossings` (axis_crossings above, the value
+/// in the parameter's unit). Cost: linear in points x branches; throws nothing but
+/// std::bad_alloc.
+std::vector<ResultTable> flutter_tables(const FlutterSweep& sweep);
 
 /// Classifies a crossing: divergence when omega <= tol * max(1, omega_ref).
 std::string crossing_kind(double omega, double omega_reference);

@@ -8,14 +8,9 @@
 #include "asekit/periodic/fourier.hpp"
 #include "asekit/periodic/mbc.hpp"
 #include "asekit/periodic/mode_table.hpp"
-#include "asekit/periodic/table_text.hpp"
 
 namespace ase {
 namespace {
-
-using table_text::csv_field;
-using table_text::json_string;
-using table_text::number;
 
 struct PointModes {
   std::vector<ModeRow> averaged, floquet;
@@ -222,34 +217,22 @@ std::vector<CampbellRow> campbell(const std::vector<CampbellPoint>& points,
   return rows;
 }
 
-std::string campbell_csv(const std::vector<CampbellRow>& rows, const std::string& parameter) {
-  std::ostringstream o;
-  o << "track," << csv_field(parameter)
-    << ",method,freq_hz,damping,mac,low_confidence,dominant_dofs,real,imag\n";
+ResultTable campbell_table(const std::vector<CampbellRow>& rows, const std::string& parameter,
+                           const std::string& parameter_unit) {
+  ResultTable t("campbell", {{"track", ""},
+                             {parameter, parameter_unit},
+                             {"method", ""},
+                             {"freq_hz", "Hz"},
+                             {"damping", ""},
+                             {"mac", ""},
+                             {"low_confidence", ""},
+                             {"dominant_dofs", ""},
+                             {"real", "1/s"},
+                             {"imag", "1/s"}});
   for (const auto& r : rows)
-    o << r.track << ',' << number(r.value) << ',' << r.method << ',' << number(r.freq_hz) << ','
-      << number(r.damping) << ',' << number(r.mac) << ',' << (r.low_confidence ? 1 : 0) << ','
-      << csv_field(r.dominant_dofs) << ',' << number(r.eigenvalue.real()) << ','
-      << number(r.eigenvalue.imag()) << '\n';
-  return o.str();
-}
-
-std::string campbell_json(const std::vector<CampbellRow>& rows, const std::string& parameter) {
-  std::ostringstream o;
-  o << "[\n";
-  for (size_t i = 0; i < rows.size(); ++i) {
-    const auto& r = rows[i];
-    o << "  {\"track\": " << r.track << ", " << json_string(parameter) << ": " << number(r.value)
-      << ", \"method\": " << json_string(r.method) << ", \"freq_hz\": " << number(r.freq_hz)
-      << ", \"damping\": " << number(r.damping) << ", \"mac\": " << number(r.mac)
-      << ", \"low_confidence\": " << (r.low_confidence ? "true" : "false")
-      << ", \"dominant_dofs\": " << json_string(r.dominant_dofs)
-      << ", \"real\": " << number(r.eigenvalue.real())
-      << ", \"imag\": " << number(r.eigenvalue.imag()) << "}" << (i + 1 < rows.size() ? "," : "")
-      << "\n";
-  }
-  o << "]\n";
-  return o.str();
+    t.add_row({static_cast<long long>(r.track), r.value, r.method, r.freq_hz, r.damping, r.mac,
+               r.low_confidence, r.dominant_dofs, r.eigenvalue.real(), r.eigenvalue.imag()});
+  return t;
 }
 
 }  // namespace ase

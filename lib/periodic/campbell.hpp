@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "asekit/core/periodic_state_space.hpp"
+#include "asekit/core/result_table.hpp"
 #include "asekit/periodic/floquet.hpp"
 
 namespace ase {
@@ -58,9 +59,11 @@ struct CampbellRow {
 /// Throws InputError (naming the point's source) when the points have different states.
 std::vector<CampbellRow> campbell(const std::vector<CampbellPoint>& points, const CampbellOptions& options = {});
 
-/// CSV with columns track, <parameter>, method, freq_hz, damping, mac, low_confidence,
-/// dominant_dofs, real, imag; JSON: an array of objects with the same keys.
-std::string campbell_csv(const std::vector<CampbellRow>& rows, const std::string& parameter);
-std::string campbell_json(const std::vector<CampbellRow>& rows, const std::string& parameter);
+/// The rows as the result table `campbell` (core/result_table.hpp; written by
+/// io/result_writer.hpp as text, CSV or JSON): columns track, <parameter> (its name and
+/// `parameter_unit`), method, freq_hz (Hz), damping, mac, low_confidence (true/false),
+/// dominant_dofs, real, imag (1/s). Cost O(rows); no throws.
+ResultTable campbell_table(const std::vector<CampbellRow>& rows, const std::string& parameter,
+                           const std::string& parameter_unit = "");
 
 }  // namespace ase

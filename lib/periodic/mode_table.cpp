@@ -10,7 +10,6 @@
 
 #include "asekit/analysis/modes.hpp"
 #include "asekit/core/error.hpp"
-#include "asekit/periodic/table_text.hpp"
 
 namespace ase {
 namespace {
@@ -27,10 +26,6 @@ bool is_rate(const SignalList& states, int i) {
     }
   return 2 * pos >= count;
 }
-
-using table_text::csv_field;
-using table_text::json_string;
-using table_text::number;
 
 void number_rows(std::vector<ModeRow>& rows) {
   std::stable_sort(rows.begin(), rows.end(), [](const ModeRow& a, const ModeRow& b) { return a.freq_hz < b.freq_hz; });
@@ -139,28 +134,18 @@ std::vector<ModeRow> floquet_modes(const FloquetResult& f, const SignalList& sta
   return rows;
 }
 
-std::string mode_table_csv(const std::vector<ModeRow>& rows) {
-  std::ostringstream o;
-  o << "mode,freq_hz,damping,method,dominant_dofs,real,imag\n";
+ResultTable mode_table(const std::vector<ModeRow>& rows) {
+  ResultTable t("modes", {{"mode", ""},
+                          {"freq_hz", "Hz"},
+                          {"damping", ""},
+                          {"method", ""},
+                          {"dominant_dofs", ""},
+                          {"real", "1/s"},
+                          {"imag", "1/s"}});
   for (const auto& r : rows)
-    o << r.mode << ',' << number(r.freq_hz) << ',' << number(r.damping) << ',' << csv_field(r.method) << ','
-      << csv_field(r.dominant_dofs) << ',' << number(r.eigenvalue.real()) << ',' << number(r.eigenvalue.imag())
-      << '\n';
-  return o.str();
-}
-
-std::string mode_table_json(const std::vector<ModeRow>& rows) {
-  std::ostringstream o;
-  o << "[\n";
-  for (size_t i = 0; i < rows.size(); ++i) {
-    const auto& r = rows[i];
-    o << "  {\"mode\": " << r.mode << ", \"freq_hz\": " << number(r.freq_hz) << ", \"damping\": "
-      << number(r.damping) << ", \"method\": " << json_string(r.method) << ", \"dominant_dofs\": "
-      << json_string(r.dominant_dofs) << ", \"real\": " << number(r.eigenvalue.real())
-      << ", \"imag\": " << number(r.eigenvalue.imag()) << "}" << (i + 1 < rows.size() ? "," : "") << "\n";
-  }
-  o << "]\n";
-  return o.str();
+    t.add_row({static_cast<long long>(r.mode), r.freq_hz, r.damping, r.method, r.dominant_dofs,
+               r.eigenvalue.real(), r.eigenvalue.imag()});
+  return t;
 }
 
 }  // namespace ase

@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "asekit/core/result_table.hpp"
 #include "asekit/core/state_space.hpp"
 #include "asekit/periodic/floquet.hpp"
 
@@ -48,9 +49,9 @@ std::vector<ModeRow> eigen_modes(const StateSpace& model, const std::string& met
 std::vector<ModeRow> floquet_modes(const FloquetResult& result, const SignalList& states,
                                    const std::string& method);
 
-/// Mode table as CSV (columns mode, freq_hz, damping, method, dominant_dofs, real, imag) or
-/// JSON (an array of objects with the same keys); numbers in shortest round-trip form.
-std::string mode_table_csv(const std::vector<ModeRow>& rows);
-std::string mode_table_json(const std::vector<ModeRow>& rows);
+/// The rows as the result table `modes` (core/result_table.hpp; written by
+/// io/result_writer.hpp as text, CSV or JSON): columns mode, freq_hz (Hz), damping, method,
+/// dominant_dofs, real, imag (1/s), the vocabulary of docs/tools.md. Cost O(rows); no throws.
+ResultTable mode_table(const std::vector<ModeRow>& rows);
 
 }  // namespace ase

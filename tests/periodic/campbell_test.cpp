@@ -23,8 +23,13 @@ TEST(ModeTable, CyclicPairIsProgressiveForStaticBladePattern) {
   EXPECT_EQ(rows[0].dominant_dofs, "x, collective 100%");
   EXPECT_NEAR(rows[1].eigenvalue.imag(), 2.0, 1e-12);
   EXPECT_EQ(rows[1].dominant_dofs, "x, cyclic progressive 100%");
-  const std::string csv = mode_table_csv(rows);
-  EXPECT_EQ(csv.substr(0, csv.find('\n')), "mode,freq_hz,damping,method,dominant_dofs,real,imag");
+  const ResultTable t = mode_table(rows);
+  std::string names;
+  for (const auto& c : t.columns) names += (names.empty() ? "" : ",") + c.name;
+  EXPECT_EQ(names, "mode,freq_hz,damping,method,dominant_dofs,real,imag");
+  ASSERT_EQ(t.rows.size(), rows.size());
+  EXPECT_EQ(std::get<std::string>(t.rows[1][t.column("dominant_dofs")]), "x, cyclic progressive 100%");
+  EXPECT_EQ(std::get<double>(t.rows[1][t.column("imag")]), rows[1].eigenvalue.imag());
 }
 
 TEST(Campbell, TracksIsotropicRotorModesAcrossRotorSpeeds) {
@@ -46,10 +51,18 @@ TEST(Campbell, TracksIsotropicRotorModesAcrossRotorSpeeds) {
     EXPECT_GT(r.mac, 0.9) << r.dominant_dofs << " at " << r.value;
     EXPECT_FALSE(r.low_confidence) << r.dominant_dofs << " at " << r.value;
   }
-  const std::string csv = campbell_csv(rows, "rotor_speed");
-  EXPECT_EQ(csv.substr(0, csv.find('\n')),
-            "track,rotor_speed,method,freq_hz,damping,mac,low_confidence,dominant_dofs,real,imag");
-  EXPECT_NE(csv.find("regressive"), std::string::npos);
+  const ResultTable t = campbell_table(rows, "rotor_speed", "rad/s");
+  std::string names;
+  for (const auto& c : t.columns) names += (names.empty() ? "" : ",") + c.name;
+  EXPECT_EQ(names, "track,rotor_speed,method,freq_hz,damping,mac,low_confidence,dominant_dofs,real,imag");
+  EXPECT_EQ(t.columns[1].unit, "rad/s");
+  ASSERT_EQ(t.rows.size(), rows.size());
+  bool regressive = false;
+  for (const auto& row : t.rows) {
+    regressive |= std::get<std::string>(row[t.column("dominant_dofs")]).find("regressive") != std::string::npos;
+    EXPECT_FALSE(std::get<bool>(row[t.column("low_confidence")]));
+  }
+  EXPECT_TRUE(regressive);
 }
 
 // The DOF names of a dominant_dofs text ("hub x 45%; lag, cyclic regressive 11%"), shares dropped.

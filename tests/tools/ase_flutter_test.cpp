@@ -35,11 +35,21 @@ TEST(AseFlutter, CsvColumnsAndJsonCrossings) {
   for (const std::string method : {"pk", "ss"}) {
     const std::filesystem::path out = ase::test::temp_dir() / "flutter.json";
     const auto r = run_tool("ase-flutter", goland() + " --sweep velocity=100:10:160 --method " +
-                                               method + " --format json -o " + out.string());
+                                               method + " -o " + out.string());  // JSON by extension
     ASSERT_EQ(r.exit_code, 0) << r.err;
     const nlohmann::json j = nlohmann::json::parse(ase::test::read_text(out));
-    ASSERT_GE(j.at("crossings").size(), 1u) << method;
-    const nlohmann::json& c = j["crossings"][0];
+    // The document of every tool (docs/tools.md): tool, metadata, tables with units.
+    EXPECT_EQ(j.at("tool"), "ase-flutter");
+    EXPECT_EQ(j.at("metadata").at("method"), method);
+    EXPECT_EQ(j.at("metadata").at("parameter"), "velocity");
+    EXPECT_EQ(j.at("tables").at("points").at("columns")[0].at("unit"), "m/s");
+    const nlohmann::json& points = j.at("tables").at("points").at("rows");
+    ASSERT_FALSE(points.empty());
+    EXPECT_EQ(points[0].at("velocity").get<double>(), 100.0);
+    EXPECT_EQ(points[0].at("branch").get<int>(), 1);
+    const nlohmann::json& crossings = j.at("tables").at("crossings").at("rows");
+    ASSERT_GE(crossings.size(), 1u) << method;
+    const nlohmann::json& c = crossings[0];
     // The one crossing schema of ase-flutter and ase-rlocus (core/axis_crossing.hpp): the
     // parameter's name under `parameter` (was `param`), direction to_unstable (was unstable).
     EXPECT_EQ(c.at("parameter"), "velocity");
@@ -65,7 +75,7 @@ TEST(AseFlutter, TypicalSectionFileToFlutterPointAndPlant) {
     ASSERT_EQ(r.exit_code, 0) << r.err;
     const nlohmann::json j = nlohmann::json::parse(ase::test::read_text(out));
     bool found = false;
-    for (const nlohmann::json& c : j.at("crossings"))
+    for (const nlohmann::json& c : j.at("tables").at("crossings").at("rows"))
       if (c.at("kind") == "flutter") {
         found = true;
         EXPECT_NEAR(c.at("value").get<double>(), 108.5, 0.01 * 108.5) << method;

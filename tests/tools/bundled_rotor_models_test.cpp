@@ -42,7 +42,8 @@ TEST_P(BundledRotorModel, TrimsLinearizesAndGoesThroughFloquet) {
       "ase-periodic",
       lin_file.string() + " --mbc --floquet --quiet --format json --modes " + modes_file.string());
   ASSERT_EQ(per.exit_code, 0) << per.err;
-  const auto modes = nlohmann::json::parse(test::read_text(modes_file));
+  const auto doc = nlohmann::json::parse(test::read_text(modes_file));
+  const auto& modes = doc.at("tables").at("modes").at("rows");
   ASSERT_TRUE(modes.is_array());
   ASSERT_FALSE(modes.empty());
   int floquet_rows = 0;

@@ -37,6 +37,26 @@ TEST(AseExportModes, HelpAndVersion) {
   }
 }
 
+// The example of `ase-export --help` failed (exit 2: the parked turbine has no outputs for
+// --outputs 'ED*'); run it as printed, from the source folder, writing into a temporary one.
+TEST(AseExportModes, HelpExampleWorks) {
+  const auto help = test::run_tool("ase-export", "--help");
+  const std::size_t at = help.out.find("Example:\n  ");
+  ASSERT_NE(at, std::string::npos) << help.out;
+  std::string example = help.out.substr(at + 11);
+  example = example.substr(0, example.find('\n'));
+  ASSERT_EQ(example.rfind("ase-export ", 0), 0u) << example;
+  std::string args = example.substr(11);
+  const std::size_t o = args.find("-o ");
+  ASSERT_NE(o, std::string::npos) << example;
+  const std::size_t end = args.find(' ', o + 3);
+  const fs::path out = test::temp_dir() / args.substr(o + 3, end - o - 3);
+  args.replace(o + 3, end - o - 3, quoted(out));
+  const auto r = test::run_tool("ase-export", "-q " + (test::source_dir() / "").string() + args);
+  ASSERT_EQ(r.exit_code, 0) << example << ": " << r.err;
+  EXPECT_GT(read_state_space(out).num_outputs(), 0);
+}
+
 TEST(AseExportModes, ExportListsFormatsInHelp) {
   const auto help = test::run_tool("ase-export", "--help");
   for (const auto& f : model_formats())
@@ -80,8 +100,10 @@ TEST(AseExportModes, ExportRoundTripThroughEveryWritableFormat) {
     const fs::path out = dir / ("m" + f.extensions.front());
     const auto r = test::run_tool("ase-export", quoted(oscillator()) + " -o " + quoted(out));
     ASSERT_EQ(r.exit_code, 0) << f.name << ": " << r.err;
-    EXPECT_THAT(r.out, HasSubstr("ase-export: wrote " + out.string() + " (" + f.name + "): "));
-    EXPECT_THAT(r.out, HasSubstr("4 states, 1 inputs, 1 disturbances, 3 outputs"));
+    // The summary goes to stderr like every tool's (docs/tools.md: -q suppresses it).
+    EXPECT_THAT(r.err, HasSubstr("ase-export: wrote " + out.string() + " (" + f.name + "): "));
+    EXPECT_THAT(r.err, HasSubstr("4 states, 1 inputs, 1 disturbances, 3 outputs"));
+    EXPECT_TRUE(r.out.empty()) << r.out;
     const StateSpace back = read_state_space(out);
     // Matrices bit for bit in every format; names wherever the format carries them.
     EXPECT_EQ(back.A(), reference.A()) << f.name;
@@ -101,7 +123,10 @@ TEST(AseExportModes, ExportSelectsSignalsByPattern) {
   const auto r = test::run_tool("ase-export", quoted(oscillator()) + " -o " + quoted(dir / "m.yaml") +
                                                   " --outputs 'acc*,disp1' --disturbances ''");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_THAT(r.out, HasSubstr("state space, 4 states, 1 inputs, 1 disturbances, 2 outputs"));
+  EXPECT_THAT(r.err, HasSubstr("state space, 4 states, 1 inputs, 1 disturbances, 2 outputs"));
+  const auto quiet = test::run_tool("ase-export", quoted(oscillator()) + " -o " + quoted(dir / "q.yaml") + " -q");
+  ASSERT_EQ(quiet.exit_code, 0) << quiet.err;
+  EXPECT_TRUE(quiet.err.empty() && quiet.out.empty()) << quiet.err << quiet.out;
   const StateSpace expected = select(read_state_space(oscillator()), "", "acc*,disp1");
   EXPECT_TRUE(identical(read_state_space(dir / "m.yaml"), expected));
 }

@@ -92,7 +92,7 @@ TEST(FlightConditionTools, SameAtSamePlantInEveryTool) {
   ASSERT_EQ(fl.exit_code, 0) << fl.err;
   std::vector<cd> flutter;
   const auto fl_json = nlohmann::json::parse(fl.out);
-  for (const auto& p : fl_json.at("points"))
+  for (const auto& p : fl_json.at("tables").at("points").at("rows"))
     flutter.emplace_back(p.at("real").get<double>(), p.at("imag").get<double>());
   EXPECT_EQ(sorted(flutter), engine_eigenvalues(direct.A()));
 }
@@ -161,7 +161,7 @@ TEST(FlightConditionTools, FreqHzHasOneDefinition) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   int damped = 0;
   const auto points = nlohmann::json::parse(r.out);
-  for (const auto& p : points.at("points")) {
+  for (const auto& p : points.at("tables").at("points").at("rows")) {
     const cd l(p.at("real").get<double>(), p.at("imag").get<double>());
     EXPECT_EQ(p.at("freq_hz").get<double>(), std::abs(l) / (2.0 * M_PI));
     EXPECT_EQ(p.at("freq_damped_hz").get<double>(), std::abs(l.imag()) / (2.0 * M_PI));
@@ -192,7 +192,7 @@ TEST(FlightConditionTools, PkInterpolationOption) {
         "ase-flutter", typical_section() + " --sweep velocity=90:5:130 --format json -q" + extra);
     EXPECT_EQ(r.exit_code, 0) << r.err;
     const auto j = nlohmann::json::parse(r.out);
-    for (const auto& c : j.at("crossings"))
+    for (const auto& c : j.at("tables").at("crossings").at("rows"))
       if (c.at("kind") == "flutter") return c.at("value").get<double>();
     ADD_FAILURE() << "no flutter crossing" << extra;
     return 0.0;

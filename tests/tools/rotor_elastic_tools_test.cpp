@@ -35,7 +35,8 @@ TEST(RotorElasticTools, TrimLinearizeAndPeriodic) {
                                                       " --mbc --average --format json --modes " +
                                                       (dir / "modes.json").string());
   ASSERT_EQ(per.exit_code, 0) << per.err;
-  const auto modes = nlohmann::json::parse(test::read_text(dir / "modes.json"));
+  const auto doc = nlohmann::json::parse(test::read_text(dir / "modes.json"));
+  const auto& modes = doc.at("tables").at("modes").at("rows");
   auto find = [&](const std::string& dofs) {
     for (const auto& m : modes)
       if (m["dominant_dofs"].get<std::string>().rfind(dofs, 0) == 0)

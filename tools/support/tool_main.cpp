@@ -3,8 +3,10 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -39,8 +41,8 @@ extern "C" void on_stop_signal(int sig) {
 void install_signal_handlers(const std::string& name) {
   for (int k = 0; k < 2; ++k)
     std::snprintf(stop_message[k], sizeof stop_message[k],
-                  "%s: error: stopped by %s; unfinished output files were removed\n",
-                  name.c_str(), k == 0 ? "SIGINT" : "SIGTERM");
+                  "%s: error: stopped by %s; unfinished output files were removed\n", name.c_str(),
+                  k == 0 ? "SIGINT" : "SIGTERM");
   struct sigaction sa {};
   sa.sa_handler = on_stop_signal;
   sigemptyset(&sa.sa_mask);
@@ -53,17 +55,25 @@ void install_signal_handlers(const std::string& name) {
 }  // namespace
 
 void setup_app(CLI::App& app, const std::string& example) {
-  app.set_version_flag("--version", std::string(app.get_name()) + " (asekit) " ASE_VERSION_STRING);
+  // The name is read when --version is given: run() sets it from argv[0] when a tool did not.
+  app.set_version_flag("--version", std::function<std::string()>([&app] {
+                         return std::string(app.get_name()) + " (asekit) " ASE_VERSION_STRING;
+                       }));
   app.add_option("--limit", limit_specs(),
                  "raise or lower a size limit: NAME=VALUE[,NAME=VALUE...] with NAME one of "
                  "matrix_dimension, signals, elements, azimuths (counts) or memory (bytes, "
                  "suffix K/M/G/T), e.g. --limit memory=64G (docs/reliability.md; the environment "
                  "variable ASE_LIMITS takes the same text)")
       ->type_name("NAME=VALUE");
-  app.footer("Example:\n  " + example + "\n\nExit status: 0 on success, 2 on bad input, 1 on a numerical failure.");
+  app.footer("Example:\n  " + example +
+             "\n\nExit status: 0 on success, 2 on bad input, 1 on a numerical failure.");
 }
 
 int run(CLI::App& app, int argc, char** argv, const std::function<void()>& body) {
+  // Messages name the tool, not the path it was started by (CLI11 would take argv[0] as it is).
+  if (app.get_name().empty() && argc > 0)
+    app.name(std::filesystem::path(argv[0]).filename().string());
+  const std::string name = app.get_name();
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -73,10 +83,11 @@ int run(CLI::App& app, int argc, char** argv, const std::function<void()>& body)
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    app.exit(e);
+    // One message format for every error (docs/tools.md): "NAME: error: MESSAGE".
+    std::cerr << name << ": error: " << e.what() << "\n"
+              << name << ": Run with --help for more information.\n";
     return 2;
   }
-  const std::string name = app.get_name();
   install_signal_handlers(name);
   try {
     // Reading a limit applies ASE_LIMITS, so a bad variable is an error even when no size is
@@ -98,6 +109,26 @@ int run(CLI::App& app, int argc, char** argv, const std::function<void()>& body)
     std::cerr << name << ": internal error: " << e.what() << "\n";
     return 1;
   }
+}
+
+namespace {
+CLI::Validator number_check(bool (*ok)(double), const std::string& expected,
+                            const std::string& name) {
+  return CLI::Validator(
+      [ok, expected](std::string& input) {
+        double v = 0.0;
+        if (CLI::detail::lexical_cast(input, v) && std::isfinite(v) && ok(v)) return std::string();
+        return "value " + input + " is not " + expected;
+      },
+      name);
+}
+}  // namespace
+
+CLI::Validator positive_number() {
+  return number_check([](double v) { return v > 0.0; }, "a positive number", "POSITIVE");
+}
+CLI::Validator non_negative_number() {
+  return number_check([](double v) { return v >= 0.0; }, "a number >= 0", "NONNEGATIVE");
 }
 
 bool progress_enabled(bool quiet) { return !quiet && isatty(STDERR_FILENO); }

@@ -17,6 +17,12 @@ void setup_app(CLI::App& app, const std::string& example);
 /// exit 1 (numerical failures); the message says what was wrong.
 int run(CLI::App& app, int argc, char** argv, const std::function<void()>& body);
 
+/// Checks of an option's number, for `->check(...)`: "--steps: value 0 is not a positive
+/// number". (CLI11's PositiveNumber and NonNegativeNumber print their bounds with
+/// std::to_string, DBL_MAX as a 309-digit number.)
+CLI::Validator positive_number();
+CLI::Validator non_negative_number();
+
 /// True when stderr is a terminal and progress output is allowed.
 bool progress_enabled(bool quiet);
 

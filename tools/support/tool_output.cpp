@@ -2,6 +2,8 @@
 
 #include <iostream>
 
+#include "support/tool_main.hpp"
+
 namespace ase::tool {
 
 void add_output_options(CLI::App& app, OutputOptions& o, const std::string& what) {
@@ -15,7 +17,7 @@ void add_output_options(CLI::App& app, OutputOptions& o, const std::string& what
 
 void add_threads_option(CLI::App& app, OutputOptions& o) {
   app.add_option("--threads", o.threads, "worker threads (0 = all cores, the default)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(ase::tool::non_negative_number());
 }
 
 void write_output(const OutputOptions& o, const ResultDocument& doc, OutputFormat fallback) {
