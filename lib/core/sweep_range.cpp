@@ -140,9 +140,18 @@ SweepRange parse_sweep_range(std::string_view text, bool logarithmic, std::strin
   const double count =
       logarithmic ? std::log(r.stop / r.start) / std::log(r.step) : (r.stop - r.start) / r.step;
   if (count + 1.0 > static_cast<double>(max_points)) {
+    // A count beyond 64-bit integers (START:1e-300:STOP) in three significant digits.
+    std::string n;
+    if (count + 1.0 < 1e15) {
+      n = std::to_string(static_cast<long long>(count + 1.0));
+    } else {
+      char buf[32];
+      const auto r =
+          std::to_chars(buf, buf + sizeof buf, count + 1.0, std::chars_format::general, 3);
+      n.assign(buf, r.ptr);
+    }
     fail(what, text,
-         "the range has " + std::to_string(static_cast<long long>(count + 1.0)) +
-             " values, more than the limit of " + std::to_string(max_points));
+         "the range has " + n + " values, more than the limit of " + std::to_string(max_points));
   }
   return r;
 }

@@ -59,6 +59,12 @@ TEST(ToolCommon, OptionErrorsHaveTheToolPrefix) {
   EXPECT_THAT(r.err, StartsWith("ase-periodic: error: --steps: value 0 is not a positive number"))
       << r.err;
   EXPECT_LT(r.err.size(), 200u) << r.err;
+  // A range with more values than a 64-bit integer holds printed -9223372036854775808.
+  r = test::run_tool("ase-flutter",
+                     (test::source_dir() / "models/goland_wing/aeroelastic.yaml").string() +
+                         " --sweep velocity=0:1e-300:1 -q");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err, HasSubstr("the range has 1e+300 values, more than the limit of ")) << r.err;
 }
 
 // Errors name the tool, not the path it was started by (ase-periodic has no name of its own in
