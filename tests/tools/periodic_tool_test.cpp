@@ -130,6 +130,18 @@ TEST(PeriodicTool, CampbellSpecErrorNamesTheKey) {
   EXPECT_NE(r.err.find("'fast' is not a number"), std::string::npos) << r.err;
 }
 
+// The mode table's format follows the extension of --modes (it was CSV whatever the name).
+TEST(PeriodicTool, ModeTableFormatFromExtension) {
+  const fs::path dir = test::temp_dir();
+  test::RotorParameters p;
+  write_model(test::isotropic_rotor_periodic(p, 8), dir / "rotor.yaml");
+  const auto r = test::run_tool("ase-periodic", (dir / "rotor.yaml").string() + " --mbc --average -q --modes " +
+                                                    (dir / "m.json").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(test::read_text(dir / "m.json"));
+  EXPECT_EQ(j.at("tables").at("modes").at("rows").size(), 5u);
+}
+
 // The text table (--format table) of the mode table on stdout.
 TEST(PeriodicTool, ModeTableAsText) {
   const fs::path dir = test::temp_dir();
