@@ -23,9 +23,11 @@ int main(int argc, char** argv) {
   bool no_trim = false;
   tool::OutputOptions out;
   app.add_option("MODEL", model_path, "rotor model file")->required();
-  app.add_option("--time", o.duration, "simulated time, s")->required()->check(CLI::PositiveNumber);
+  app.add_option("--time", o.duration, "simulated time, s")
+      ->required()
+      ->check(ase::tool::positive_number());
   app.add_option("--output-step", o.output_step, "output interval, s (default: 1/72 revolution)")
-      ->check(CLI::PositiveNumber);
+      ->check(ase::tool::positive_number());
   app.add_option("--input", input,
                  "input and disturbance steps from t = 0, e.g. theta0=0.01,w_gust=2");
   app.add_option("--at", at, "operating-point overrides");
