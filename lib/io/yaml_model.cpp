@@ -61,47 +61,6 @@ void emit(const json& j, YAML::Emitter& e) {
 
 }  // namespace
 
-namespace {
-void to_interim_tree(const Node& n, YamlTree& out, json& dst) {
-  const SourceRef r = n.ref();
-  out.marks[n.pointer()] = {r.line, r.column};
-  if (n.is_mapping()) {
-    dst = json::object();
-    for (const auto& [k, v] : n.entries()) to_interim_tree(v, out, dst[k]);
-  } else if (n.is_list()) {
-    dst = json::array();
-    for (const Node& v : n.items()) {
-      json c;
-      to_interim_tree(v, out, c);
-      dst.push_back(std::move(c));
-    }
-  } else if (n.is_scalar()) {
-    dst = n.text();
-  } else {
-    dst = nullptr;
-  }
-}
-}  // namespace
-
-std::string YamlTree::locate(const std::string& pointer) const {
-  std::string p = pointer;
-  while (true) {
-    auto it = marks.find(p);
-    if (it != marks.end())
-      return "line " + std::to_string(it->second.first) + ", column " +
-             std::to_string(it->second.second);
-    const auto slash = p.rfind('/');
-    if (slash == std::string::npos) return "";
-    p.resize(slash);
-  }
-}
-
-YamlTree load_yaml_tree(const fs::path& path) {
-  YamlTree t;
-  to_interim_tree(Document::load(path).root(), t, t.tree);
-  return t;
-}
-
 void emit_yaml_tree(const json& tree, std::ostream& out) {
   YAML::Emitter e;
   e.SetIndent(2);

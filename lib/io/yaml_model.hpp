@@ -4,7 +4,6 @@
 /// column and key in every error).
 
 #include <filesystem>
-#include <map>
 #include <nlohmann/json.hpp>
 #include <ostream>
 
@@ -14,15 +13,6 @@ namespace ase {
 
 AnyModel read_yaml_model(const std::filesystem::path& path);
 void write_yaml_model(const AnyModel& model, const std::filesystem::path& path);
-
-/// INTERIM (removed when every reader is on io/document.hpp): the older readers' view of a
-/// Document as a tree of strings with the line and column of every node by JSON pointer.
-struct YamlTree {
-  nlohmann::json tree;
-  std::map<std::string, std::pair<int, int>> marks;  ///< pointer -> (line, column), 1-based
-  std::string locate(const std::string& pointer) const;
-};
-YamlTree load_yaml_tree(const std::filesystem::path& path);
 
 /// Writes a tree as block YAML with shortest round-trip numbers (matrix rows in flow style).
 void emit_yaml_tree(const nlohmann::json& tree, std::ostream& out);

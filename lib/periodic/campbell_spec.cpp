@@ -3,47 +3,38 @@
 #include <variant>
 
 #include "asekit/core/error.hpp"
+#include "asekit/io/document.hpp"
 #include "asekit/io/model_file.hpp"
-#include "asekit/io/number_format.hpp"
-#include "asekit/io/yaml_model.hpp"
 
 namespace ase {
 
 CampbellSpec read_campbell_spec(const std::filesystem::path& file,
                                 const std::function<void(std::size_t, std::size_t)>& on_point) {
-  namespace fs = std::filesystem;
-  const YamlTree spec = load_yaml_tree(file);
-  const fs::path dir = file.parent_path();
-  const auto& tree = spec.tree;
-  auto fail = [&](const std::string& ptr, const std::string& msg) {
-    throw InputError(file.string() + ": " + spec.locate(ptr) + ": " + msg);
-  };
-  auto number = [&](const std::string& ptr, const nlohmann::json& node) {
-    double v = 0.0;
-    const std::string text = node.is_string() ? node.get<std::string>() : node.dump();
-    if (!parse_double(text, v)) fail(ptr, "'" + text + "' is not a number");
-    return v;
-  };
-  if (!tree.is_object() || !tree.contains("points") || !tree["points"].is_array())
-    fail("", "expected a mapping with a sequence 'points' (docs/periodic.md, Campbell spec)");
+  const Document doc = Document::load(file);
+  const Node top = doc.root();
+  if (!top.is_mapping())
+    top.fail_expected("a mapping with a list 'points' (docs/periodic.md, Campbell spec)");
+  top.keys({"asekit", "kind", "parameter", "mac_threshold", "points"});
+  if (top.has("kind") && top["kind"].text() != "campbell")
+    top["kind"].fail("'" + top["kind"].text() + "'", "'campbell' (a Campbell spec)");
   CampbellSpec out;
-  if (tree.contains("parameter")) out.parameter = tree["parameter"].get<std::string>();
-  if (tree.contains("mac_threshold"))
-    out.mac_threshold = number("/mac_threshold", tree["mac_threshold"]);
-  const std::size_t n = tree["points"].size();
+  out.parameter = top["parameter"].text_or(out.parameter);
+  out.mac_threshold = top["mac_threshold"].number_or(out.mac_threshold);
+  const Node points = top["points"];
+  if (!points.is_list() || points.size() == 0)
+    points.fail_expected("a non-empty list of {value, files}");
+  const std::size_t n = points.size();
   for (std::size_t i = 0; i < n; ++i) {
-    const std::string ptr = "/points/" + std::to_string(i);
-    const auto& pt = tree["points"][i];
-    if (!pt.is_object() || !pt.contains("value") || !pt.contains("files") ||
-        !pt["files"].is_array())
-      fail(ptr, "expected 'value' (number) and 'files' (sequence of model files)");
+    const Node pt = points[i];
+    if (!pt.is_mapping()) pt.fail_expected("a mapping {value, files}");
+    pt.keys({"value", "files"});
     CampbellPoint cp;
-    cp.value = number(ptr + "/value", pt["value"]);
-    std::vector<fs::path> files;
-    for (const auto& f : pt["files"]) {
-      fs::path path = f.get<std::string>();
-      files.push_back(path.is_absolute() ? path : dir / path);
-    }
+    cp.value = pt["value"].number();
+    const Node list = pt["files"];
+    if (!list.is_list() || list.size() == 0)
+      list.fail_expected("a non-empty list of model files");
+    std::vector<std::filesystem::path> files;
+    for (const Node& f : list.items()) files.push_back(f.path());
     AnyModel any = read_models(files);
     if (auto* per = std::get_if<PeriodicStateSpace>(&any))
       cp.model = *per;

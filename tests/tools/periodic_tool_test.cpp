@@ -127,7 +127,15 @@ TEST(PeriodicTool, CampbellSpecErrorNamesTheKey) {
   const auto r = test::run_tool("ase-periodic", "--campbell " + (dir / "spec.yaml").string());
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("ase-periodic: error: "), std::string::npos) << r.err;
-  EXPECT_NE(r.err.find("'fast' is not a number"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("key '/points/0/value': found 'fast'"), std::string::npos) << r.err;
+  // The spec is read by the one structured-file reader: a misspelled key is an error listing
+  // the allowed ones.
+  std::ofstream(dir / "typo.yaml") << "mac_treshold: 0.8\npoints:\n  - {value: 1, files: [a.yaml]}\n";
+  const auto t = test::run_tool("ase-periodic", "--campbell " + (dir / "typo.yaml").string());
+  EXPECT_EQ(t.exit_code, 2);
+  EXPECT_NE(t.err.find("key '/mac_treshold': found an unknown key, expected one of"),
+            std::string::npos)
+      << t.err;
 }
 
 // The mode table's format follows the extension of --modes (it was CSV whatever the name).
