@@ -1,5 +1,5 @@
-// ase-simulate: nonlinear time simulation of a rotor model from its trim (rotor/rotor_simulation.hpp),
-// used to check the linearization and to run manoeuvres.
+// ase-simulate: nonlinear time simulation of a rotor model from its trim
+// (rotor/rotor_simulation.hpp), used to check the linearization and to run manoeuvres.
 #include <iostream>
 
 #include "asekit/rotor/rotor_simulation.hpp"

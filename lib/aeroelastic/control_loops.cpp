@@ -59,9 +59,8 @@ StateSpace to_model(const control::Realization& r, const std::string& prefix, Si
   SignalList states;
   for (Eigen::Index i = 0; i < r.A.rows(); ++i)
     states.push_back(named(prefix + "_x" + std::to_string(i + 1), "control-law state"));
-  return StateSpace(r.A, r.B, Matrix::Zero(r.A.rows(), 0), r.C, r.D,
-                    Matrix::Zero(r.C.rows(), 0), std::move(states), std::move(inputs), {},
-                    std::move(outputs), {});
+  return StateSpace(r.A, r.B, Matrix::Zero(r.A.rows(), 0), r.C, r.D, Matrix::Zero(r.C.rows(), 0),
+                    std::move(states), std::move(inputs), {}, std::move(outputs), {});
 }
 
 }  // namespace
@@ -80,13 +79,13 @@ ControllerElement loop_element(ElementKind kind, std::vector<double> theta,
     if (!std::isfinite(v) || (positive && !(v > 0.0)) || (names[j] == "zeta_z" && v < 0.0) ||
         (names[j] == "zeta" && !(v > 0.0)))
       throw InputError(w + ": " + names[j] + " = " + format_double(v) + ", expected " +
-                       (names[j] == "zeta_z" ? "a finite value >= 0"
+                       (names[j] == "zeta_z"             ? "a finite value >= 0"
                         : positive || names[j] == "zeta" ? "a finite value > 0"
                                                          : "a finite value"));
   }
-  return ControllerElement::siso(control::to_string(kind), kind, 0, 0,
-                                 Eigen::Map<const Eigen::VectorXd>(
-                                     theta.data(), static_cast<Eigen::Index>(theta.size())));
+  return ControllerElement::siso(
+      control::to_string(kind), kind, 0, 0,
+      Eigen::Map<const Eigen::VectorXd>(theta.data(), static_cast<Eigen::Index>(theta.size())));
 }
 
 ControllerElement transfer_function_element(std::vector<double> num, std::vector<double> den,
@@ -125,11 +124,13 @@ ControllerElement state_space_element(const Matrix& A, const Matrix& B, const Ma
   const Eigen::Index n = A.rows();
   if (A.cols() != n || B.rows() != n || C.cols() != n || D.rows() != C.rows() ||
       D.cols() != B.cols() || D.rows() == 0 || D.cols() == 0)
-    throw InputError(w + ": expected A (n x n), B (n x m), C (l x n), D (l x m) with m, l >= 1, "
-                     "found A " + std::to_string(A.rows()) + " x " + std::to_string(A.cols()) +
-                     ", B " + std::to_string(B.rows()) + " x " + std::to_string(B.cols()) +
-                     ", C " + std::to_string(C.rows()) + " x " + std::to_string(C.cols()) +
-                     ", D " + std::to_string(D.rows()) + " x " + std::to_string(D.cols()));
+    throw InputError(w +
+                     ": expected A (n x n), B (n x m), C (l x n), D (l x m) with m, l >= 1, "
+                     "found A " +
+                     std::to_string(A.rows()) + " x " + std::to_string(A.cols()) + ", B " +
+                     std::to_string(B.rows()) + " x " + std::to_string(B.cols()) + ", C " +
+                     std::to_string(C.rows()) + " x " + std::to_string(C.cols()) + ", D " +
+                     std::to_string(D.rows()) + " x " + std::to_string(D.cols()));
   require_finite(A, "A", w);
   require_finite(B, "B", w);
   require_finite(C, "C", w);
@@ -150,14 +151,14 @@ StateSpace control_loop_model(const ControlLoop& loop) {
   control::Realization chain;
   for (std::size_t i = 0; i < loop.elements.size(); ++i) {
     const control::Realization r = loop.elements[i].realize(loop.elements[i].theta);
-    const Eigen::Index width = i == 0 ? static_cast<Eigen::Index>(loop.from.size())
-                                      : chain.C.rows();
+    const Eigen::Index width =
+        i == 0 ? static_cast<Eigen::Index>(loop.from.size()) : chain.C.rows();
     if (r.B.cols() != width)
-      throw InputError(where + ", element " + std::to_string(i + 1) + " (" +
-                       control::to_string(loop.elements[i].kind) + "): " +
-                       std::to_string(r.B.cols()) + " inputs, expected " +
-                       std::to_string(width) +
-                       (i == 0 ? " (the signals of `from`)" : " (the outputs of the element before)"));
+      throw InputError(
+          where + ", element " + std::to_string(i + 1) + " (" +
+          control::to_string(loop.elements[i].kind) + "): " + std::to_string(r.B.cols()) +
+          " inputs, expected " + std::to_string(width) +
+          (i == 0 ? " (the signals of `from`)" : " (the outputs of the element before)"));
     chain = i == 0 ? r : cascade(chain, r);
   }
   if (chain.C.rows() != static_cast<Eigen::Index>(loop.to.size()))

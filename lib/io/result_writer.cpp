@@ -24,7 +24,8 @@ std::string cell_text(const TableCell& c, const ResultTable& t, std::size_t row,
     if (std::isnan(*d)) return "";
     if (std::isinf(*d))
       throw InputError("table '" + t.name + "', column '" + t.columns[col].name + "', row " +
-                       std::to_string(row + 1) + ": found an infinite value, expected a finite "
+                       std::to_string(row + 1) +
+                       ": found an infinite value, expected a finite "
                        "number (the analysis diverged)");
     return format_double(*d);
   }
@@ -107,7 +108,7 @@ void write_json_document(std::ostream& out, const ResultDocument& doc) {
         const TableCell& c = t.rows[r][j];
         const std::string s = cell_text(c, t, r, j);
         out << (j ? ", " : "") << json_quote(t.columns[j].name) << ": "
-            << (is_missing(c) ? std::string("null")
+            << (is_missing(c)                            ? std::string("null")
                 : std::holds_alternative<std::string>(c) ? json_quote(s)
                                                          : s);
       }
@@ -152,8 +153,12 @@ void write_result(std::ostream& out, const ResultDocument& doc, OutputFormat for
   // Formatting first, so an infinite value leaves the stream untouched.
   std::ostringstream s;
   switch (format) {
-    case OutputFormat::json: write_json_document(s, doc); break;
-    case OutputFormat::csv: write_csv_stream(s, doc); break;
+    case OutputFormat::json:
+      write_json_document(s, doc);
+      break;
+    case OutputFormat::csv:
+      write_csv_stream(s, doc);
+      break;
     case OutputFormat::text:
       for (std::size_t k = 0; k < doc.tables.size(); ++k) {
         if (doc.tables.size() > 1) s << (k ? "\n" : "") << doc.tables[k].name << ":\n";
@@ -164,8 +169,8 @@ void write_result(std::ostream& out, const ResultDocument& doc, OutputFormat for
   out << s.str();
 }
 
-std::filesystem::path csv_table_path(const std::filesystem::path& output,
-                                     const ResultDocument& doc, std::size_t index) {
+std::filesystem::path csv_table_path(const std::filesystem::path& output, const ResultDocument& doc,
+                                     std::size_t index) {
   if (index == 0) return output;
   std::filesystem::path p = output;
   return p.replace_filename(output.stem().string() + "." + doc.tables.at(index).name + ".csv");
@@ -191,8 +196,7 @@ void write_result(const std::filesystem::path& output, const ResultDocument& doc
     texts.push_back(s.str());
   }
   for (std::size_t k = 0; k < texts.size(); ++k)
-    write_text_atomically(csv_table_path(output, doc, k),
-                          [&](std::ostream& f) { f << texts[k]; });
+    write_text_atomically(csv_table_path(output, doc, k), [&](std::ostream& f) { f << texts[k]; });
 }
 
 }  // namespace ase

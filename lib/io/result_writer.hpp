@@ -32,7 +32,7 @@ void write_result(const std::filesystem::path& output, const ResultDocument& doc
 
 /// The file a CSV document's table `index` goes to when the document is written to `output`:
 /// `output` itself for the first table, `STEM.NAME.csv` beside it for the others.
-std::filesystem::path csv_table_path(const std::filesystem::path& output,
-                                     const ResultDocument& doc, std::size_t index);
+std::filesystem::path csv_table_path(const std::filesystem::path& output, const ResultDocument& doc,
+                                     std::size_t index);
 
 }  // namespace ase

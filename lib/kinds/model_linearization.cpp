@@ -66,8 +66,8 @@ ModelLinearization rotor(const std::filesystem::path& path, const ModelLineariza
   }
   PeriodicStateSpace lin = linearize_trimmed_rotor(spec, rt, lo);
   std::ostringstream m;
-  m << spec.name << " trimmed and linearized at " << spec.azimuths << " azimuths: "
-    << lin.reference().num_states() << " states, " << lin.reference().num_inputs()
+  m << spec.name << " trimmed and linearized at " << spec.azimuths
+    << " azimuths: " << lin.reference().num_states() << " states, " << lin.reference().num_inputs()
     << " inputs, " << lin.reference().num_disturbances() << " disturbances, "
     << lin.reference().num_outputs() << " outputs";
   r.model = AnyModel(std::move(lin));

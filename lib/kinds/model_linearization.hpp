@@ -22,16 +22,16 @@ struct ModelLinearizationOptions {
   int azimuths = 0;  ///< rotor: stations of the trim orbit (0: the file's)
   /// Rotor: central finite differences instead of AutoDiff; implied by a step below.
   bool finite_differences = false;
-  double relative_step = 0.0;  ///< rotor: relative FD step (0: the default)
-  std::string steps;           ///< rotor: absolute steps of named variables, "beta_1=1e-5"
+  double relative_step = 0.0;      ///< rotor: relative FD step (0: the default)
+  std::string steps;               ///< rotor: absolute steps of named variables, "beta_1=1e-5"
   bool direct_deflection = false;  ///< aeroelastic: control surfaces take their deflection
   bool open_loop = false;          ///< aeroelastic: leave the file's control_loops open
 };
 
 struct ModelLinearization {
-  AnyModel model;  ///< StateSpace (aeroelastic) or PeriodicStateSpace (rotor)
+  AnyModel model;                     ///< StateSpace (aeroelastic) or PeriodicStateSpace (rotor)
   std::vector<std::string> warnings;  ///< e.g. airfoil tables left by the trim's angles
-  std::string summary;  ///< one line: name, operating point, sizes
+  std::string summary;                ///< one line: name, operating point, sizes
 };
 
 /// Linearizes the model file. Cost: an aeroelastic plant assembly (GAF fit evaluation, O(n^3)

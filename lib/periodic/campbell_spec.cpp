@@ -31,8 +31,7 @@ CampbellSpec read_campbell_spec(const std::filesystem::path& file,
     CampbellPoint cp;
     cp.value = pt["value"].number();
     const Node list = pt["files"];
-    if (!list.is_list() || list.size() == 0)
-      list.fail_expected("a non-empty list of model files");
+    if (!list.is_list() || list.size() == 0) list.fail_expected("a non-empty list of model files");
     std::vector<std::filesystem::path> files;
     for (const Node& f : list.items()) files.push_back(f.path());
     AnyModel any = read_models(files);

@@ -7,8 +7,7 @@ namespace ase {
 
 ResultDocument trim_report(const RotorSpec& spec, const RotorTrim& rt, int harmonics_count) {
   if (harmonics_count < 0 || harmonics_count > 20)
-    throw InputError("harmonics: found " + std::to_string(harmonics_count) +
-                     ", expected 0 to 20");
+    throw InputError("harmonics: found " + std::to_string(harmonics_count) + ", expected 0 to 20");
   const TrimResult& r = rt.trim;
   const RotorModel model(rt.rotor);
   ResultDocument d;
@@ -23,9 +22,8 @@ ResultDocument trim_report(const RotorSpec& spec, const RotorTrim& rt, int harmo
     // The model's inflow_ratio output is the total mean inflow (with Pitt-Peters the
     // non-induced part lambda_f plus lambda_0).
     const int inflow_output = find_signal(model.outputs(), "inflow_ratio");
-    const double mean_inflow = inflow_output >= 0
-                                   ? orbit_output_averages(model, r)(inflow_output)
-                                   : rt.rotor.inflow_ratio;
+    const double mean_inflow =
+        inflow_output >= 0 ? orbit_output_averages(model, r)(inflow_output) : rt.rotor.inflow_ratio;
     summary.add_row({std::string("inflow_ratio"), mean_inflow, std::string()});
     summary.add_row({std::string("shaft_angle"), rt.rotor.shaft_angle, std::string("rad")});
   }
@@ -36,15 +34,14 @@ ResultDocument trim_report(const RotorSpec& spec, const RotorTrim& rt, int harmo
 
   ResultTable controls("controls", {{"input", ""}, {"value", ""}, {"unit", ""}});
   for (std::size_t i = 0; i < model.inputs().size(); ++i)
-    controls.add_row({model.inputs()[i].name, r.u(static_cast<Eigen::Index>(i)),
-                      model.inputs()[i].unit});
+    controls.add_row(
+        {model.inputs()[i].name, r.u(static_cast<Eigen::Index>(i)), model.inputs()[i].unit});
 
   ResultTable variables("trim_variables", {{"variable", ""}, {"value", ""}});
   for (std::size_t i = 0; i < r.variables.size(); ++i)
     variables.add_row({r.variables[i], r.variable_values[i]});
 
-  ResultTable targets("targets",
-                      {{"output", ""}, {"value", ""}, {"target", ""}, {"residual", ""}});
+  ResultTable targets("targets", {{"output", ""}, {"value", ""}, {"target", ""}, {"residual", ""}});
   for (std::size_t i = 0; i < r.targets.size(); ++i)
     targets.add_row({r.targets[i].output, r.achieved[i], r.targets[i].value,
                      r.achieved[i] - r.targets[i].value});
@@ -71,8 +68,8 @@ ResultDocument trim_report(const RotorSpec& spec, const RotorTrim& rt, int harmo
 
   ResultTable history("history", {{"iteration", ""}, {"periodicity", ""}, {"targets", ""}});
   for (const auto& it : r.history)
-    history.add_row({static_cast<long long>(it.iteration), it.periodicity_residual,
-                     it.target_residual});
+    history.add_row(
+        {static_cast<long long>(it.iteration), it.periodicity_residual, it.target_residual});
   d.tables = {summary, controls, variables, targets, harm, history};
   return d;
 }

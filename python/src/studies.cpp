@@ -12,8 +12,8 @@
 #include "asekit/control/tuning_spec.hpp"
 #include "asekit/core/error.hpp"
 #include "asekit/kinds/gust_run.hpp"
-#include "asekit/kinds/model_linearization.hpp"
 #include "asekit/kinds/model_kinds.hpp"
+#include "asekit/kinds/model_linearization.hpp"
 #include "asekit/kinds/root_locus_study.hpp"
 #include "bindings.hpp"
 
@@ -39,10 +39,10 @@ py::dict table_to_dict(const ase::ResultTable& t) {
       auto v = a.mutable_unchecked<1>();
       for (std::size_t r = 0; r < t.rows.size(); ++r) {
         const auto& c = t.rows[r][j];
-        v(static_cast<py::ssize_t>(r)) =
-            std::holds_alternative<double>(c)      ? std::get<double>(c)
-            : std::holds_alternative<long long>(c) ? static_cast<double>(std::get<long long>(c))
-                                                   : std::numeric_limits<double>::quiet_NaN();
+        v(static_cast<py::ssize_t>(r)) = std::holds_alternative<double>(c) ? std::get<double>(c)
+                                         : std::holds_alternative<long long>(c)
+                                             ? static_cast<double>(std::get<long long>(c))
+                                             : std::numeric_limits<double>::quiet_NaN();
       }
       columns[py::str(t.columns[j].name)] = a;
     } else {
@@ -111,9 +111,9 @@ py::dict root_locus_study_file(const std::string& file, int threads) {
 
 py::dict gust_file(const std::string& plant, const std::string& at, const std::string& outputs,
                    const std::string& gust_input, const std::string& exclude_states,
-                   const std::string& spectrum, double scale_length, double sigma,
-                   double velocity, bool covariance, bool discrete, const std::string& gradients,
-                   double u_ref, double altitude) {
+                   const std::string& spectrum, double scale_length, double sigma, double velocity,
+                   bool covariance, bool discrete, const std::string& gradients, double u_ref,
+                   double altitude) {
   ase::gust::GustRunSpec s;
   s.plant = plant;
   s.at = at;
@@ -184,23 +184,23 @@ py::tuple linearize_file(const std::string& path, const std::string& at, int azi
   py::list warnings;
   for (const auto& w : r.warnings) warnings.append(w);
   return py::make_tuple(
-      std::visit([](auto&& m) -> py::object { return py::cast(std::move(m)); }, r.model),
-      warnings, r.summary);
+      std::visit([](auto&& m) -> py::object { return py::cast(std::move(m)); }, r.model), warnings,
+      r.summary);
 }
 
 }  // namespace
 
 void bind_studies(py::module_& m) {
-  m.def("_root_locus_file", &root_locus_file, "model"_a, "sweep"_a, "logarithmic"_a,
-        "feedback"_a, "at"_a, "continuation"_a, "track"_a, "threads"_a, "zeros"_a);
+  m.def("_root_locus_file", &root_locus_file, "model"_a, "sweep"_a, "logarithmic"_a, "feedback"_a,
+        "at"_a, "continuation"_a, "track"_a, "threads"_a, "zeros"_a);
   m.def("_root_locus_study", &root_locus_study_file, "file"_a, "threads"_a);
   m.def("_gust_file", &gust_file, "plant"_a, "at"_a, "outputs"_a, "gust_input"_a,
-        "exclude_states"_a, "spectrum"_a, "scale_length"_a, "sigma"_a, "velocity"_a,
-        "covariance"_a, "discrete"_a, "gradients"_a, "u_ref"_a, "altitude"_a);
+        "exclude_states"_a, "spectrum"_a, "scale_length"_a, "sigma"_a, "velocity"_a, "covariance"_a,
+        "discrete"_a, "gradients"_a, "u_ref"_a, "altitude"_a);
   m.def("_gust_study", &gust_study_file, "file"_a, "threads"_a);
   m.def("_tune_file", &tune_file, "file"_a);
-  m.def("_linearize_file", &linearize_file, "path"_a, "at"_a, "azimuths"_a,
-        "finite_differences"_a, "direct_deflection"_a, "open_loop"_a);
+  m.def("_linearize_file", &linearize_file, "path"_a, "at"_a, "azimuths"_a, "finite_differences"_a,
+        "direct_deflection"_a, "open_loop"_a);
 }
 
 }  // namespace asepy

@@ -9,9 +9,9 @@
 
 #include "asekit/aeroelastic/aeroelastic_file.hpp"
 #include "asekit/control/controller_element.hpp"
+#include "asekit/core/error.hpp"
 #include "asekit/core/interconnect.hpp"
 #include "asekit/io/number_format.hpp"
-#include "asekit/core/error.hpp"
 #include "support/test_support.hpp"
 
 namespace ase {
@@ -25,7 +25,8 @@ using control::ElementKind;
 
 TEST(ControlElements, TransferFunctionsMatchTheirFormulas) {
   // The one controller vocabulary (control/controller_element.hpp), times in s, rad/s.
-  const StateSpace n = control_element_model(loop_element(ElementKind::notch, {70.0, 0.02, 0.5}, "t"));
+  const StateSpace n =
+      control_element_model(loop_element(ElementKind::notch, {70.0, 0.02, 0.5}, "t"));
   EXPECT_NEAR(std::abs(siso(n, 70.0)), 0.02 / 0.5, 1e-12);
   EXPECT_NEAR(std::abs(siso(n, 0.0) - 1.0), 0.0, 1e-12);
   const StateSpace ll =
@@ -49,9 +50,9 @@ TEST(ControlElements, TransferFunctionsMatchTheirFormulas) {
     EXPECT_LT(std::abs(siso(t, w) - (2.0 * s * s + 3.0 * s + 5.0) / (4.0 * s * s + s + 7.0)),
               1e-12);
   }
-  const StateSpace ss = control_element_model(state_space_element(
-      Matrix::Constant(1, 1, -3.0), Matrix::Constant(1, 1, 2.0), Matrix::Constant(1, 1, 1.5),
-      Matrix::Constant(1, 1, 0.5), "t"));
+  const StateSpace ss = control_element_model(
+      state_space_element(Matrix::Constant(1, 1, -3.0), Matrix::Constant(1, 1, 2.0),
+                          Matrix::Constant(1, 1, 1.5), Matrix::Constant(1, 1, 0.5), "t"));
   EXPECT_LT(std::abs(siso(ss, 2.0) - (0.5 + 3.0 / (cd(0, 2) + 3.0))), 1e-12);
   EXPECT_THROW(transfer_function_element({1, 0, 0}, {1, 1}, "t"), InputError);
   EXPECT_THROW(loop_element(ElementKind::lead_lag, {1.0, -1.0, 1.0}, "t"), InputError);
@@ -139,7 +140,8 @@ TEST(ControlLoops, ControllerAsAseTuneWritesItGivesTheTunedClosedLoop) {
   ASSERT_GE(y, 0);
   Eigen::VectorXd theta(3);
   theta << -0.0021, 0.013, 0.0041;
-  c.elements.push_back(control::ControllerElement::siso("lead", ElementKind::lead_lag, 0, 0, theta));
+  c.elements.push_back(
+      control::ControllerElement::siso("lead", ElementKind::lead_lag, 0, 0, theta));
   const StateSpace k =
       control::controller_state_space(c, c.parameters(), {"tip_te_acc"}, {"flap_cmd"});
   const StateSpace tuned = dynamic_feedback(open, k);
@@ -148,8 +150,10 @@ TEST(ControlLoops, ControllerAsAseTuneWritesItGivesTheTunedClosedLoop) {
   for (std::size_t j = 0; j < names.size(); ++j)
     element += ", " + names[j] + ": " + format_double(theta(static_cast<Eigen::Index>(j)));
   element += "}";
-  const auto file = goland_with("control_loops:\n  - {name: lead, from: tip_te_acc, to: flap_cmd, "
-                                "elements: [" + element + "]}\n");
+  const auto file = goland_with(
+      "control_loops:\n  - {name: lead, from: tip_te_acc, to: flap_cmd, "
+      "elements: [" +
+      element + "]}\n");
   const StateSpace pasted = build_aeroelastic_plant(read_aeroelastic_file(file), fc);
   ASSERT_EQ(pasted.num_states(), tuned.num_states());
   const auto a = sorted_poles(tuned), b = sorted_poles(pasted);
@@ -189,9 +193,9 @@ TEST(ControlLoops, MimoStateSpaceLoopMatchesDynamicFeedback) {
 TEST(ControlLoops, EarlierSpellingsSayHowToConvert) {
   auto error_of = [](const std::string& element) {
     try {
-      (void)read_aeroelastic_file(goland_with(
-          "control_loops:\n  - {name: l, from: tip_te_acc, to: flap_cmd, elements: [" + element +
-          "]}\n"));
+      (void)read_aeroelastic_file(
+          goland_with("control_loops:\n  - {name: l, from: tip_te_acc, to: flap_cmd, elements: [" +
+                      element + "]}\n"));
     } catch (const InputError& e) {
       return std::string(e.what());
     }

@@ -46,8 +46,9 @@ fs::path wing_deck(const fs::path& dir) {
 TEST(AseDlm, GafFileHoldsTheLibraryForcesOfTheDeckPairs) {
   const fs::path dir = test::temp_dir();
   const fs::path deck = wing_deck(dir);
-  const auto r = test::run_tool("ase-dlm", deck.string() + " --modes " + (dir / "modes.csv").string() +
-                                               " --threads 1 -o " + (dir / "gaf.yaml").string());
+  const auto r =
+      test::run_tool("ase-dlm", deck.string() + " --modes " + (dir / "modes.csv").string() +
+                                    " --threads 1 -o " + (dir / "gaf.yaml").string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("32 boxes, 2 modes, 1 control surfaces, 1 gust columns, 6 (Mach, k)"),
             std::string::npos)
@@ -75,16 +76,16 @@ TEST(AseDlm, GafFileHoldsTheLibraryForcesOfTheDeckPairs) {
 TEST(AseDlm, Op4OutputIsQhhInThePairsOrder) {
   const fs::path dir = test::temp_dir();
   const fs::path deck = wing_deck(dir);
-  const auto r = test::run_tool(
-      "ase-dlm", deck.string() + " --modes " + (dir / "modes.csv").string() +
-                     " --mach 0.3 --k 0.1,0.4 --no-gust --threads 1 -q -o " +
-                     (dir / "qhh.op4").string());
+  const auto r =
+      test::run_tool("ase-dlm", deck.string() + " --modes " + (dir / "modes.csv").string() +
+                                    " --mach 0.3 --k 0.1,0.4 --no-gust --threads 1 -q -o " +
+                                    (dir / "qhh.op4").string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(r.out.empty()) << r.out;  // -q: no summary
   const auto m = read_op4(dir / "qhh.op4");
   ASSERT_EQ(m.size(), 2u);
-  const DlmModel model = nastran_dlm_model(read_nastran_aero_model(deck),
-                                           read_mode_shapes(dir / "modes.csv"), false);
+  const DlmModel model =
+      nastran_dlm_model(read_nastran_aero_model(deck), read_mode_shapes(dir / "modes.csv"), false);
   DlmOptions o;
   o.threads = 1;
   const auto q = dlm_generalized_forces(model, mkaero_pairs({0.3}, {0.1, 0.4}), o, {});
@@ -100,8 +101,8 @@ TEST(AseDlm, SupersonicMachAndMissingPairsExitTwo) {
   const fs::path dir = test::temp_dir();
   const fs::path deck = wing_deck(dir);
   const std::string modes = " --modes " + (dir / "modes.csv").string();
-  auto r = test::run_tool("ase-dlm", deck.string() + modes + " --mach 1.2 --k 0.1 -o " +
-                                         (dir / "g.yaml").string());
+  auto r = test::run_tool(
+      "ase-dlm", deck.string() + modes + " --mach 1.2 --k 0.1 -o " + (dir / "g.yaml").string());
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("1.2"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir / "g.yaml"));

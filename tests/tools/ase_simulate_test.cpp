@@ -18,8 +18,8 @@ const std::string kRotor = "models/rotor_flap_hover/rotor.yaml";
 TEST(AseSimulate, CsvIsTheLibraryHistory) {
   const auto dir = test::temp_dir();
   const std::string model = (test::source_dir() / kRotor).string();
-  const auto r = test::run_tool("ase-simulate", model + " --time 0.3 --input theta0=0.01 -q -o " +
-                                                    (dir / "h.csv").string());
+  const auto r = test::run_tool(
+      "ase-simulate", model + " --time 0.3 --input theta0=0.01 -q -o " + (dir / "h.csv").string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_TRUE(r.err.empty()) << r.err;  // -q
   RotorSimulationOptions o;
@@ -66,8 +66,8 @@ TEST(AseSimulate, CollectiveStepRaisesTheFlapResponse) {
 }
 
 TEST(AseSimulate, UnknownStepNameExitsTwoNamingTheSignals) {
-  const auto r = test::run_tool("ase-simulate", (test::source_dir() / kRotor).string() +
-                                                    " --time 0.1 --input thetaX=1");
+  const auto r = test::run_tool(
+      "ase-simulate", (test::source_dir() / kRotor).string() + " --time 0.1 --input thetaX=1");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("'thetaX' is neither an input nor a disturbance"), std::string::npos)
       << r.err;
