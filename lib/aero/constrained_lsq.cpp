@@ -1,4 +1,4 @@
-#include "asekit/aero/constrained_lsq.hpp"
+#include "asekit/aero/detail/constrained_lsq.hpp"
 
 namespace ase::aero_detail {
 

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <set>
 
-#include "asekit/aero/table_interpolation.hpp"
+#include "asekit/aero/detail/table_interpolation.hpp"
 #include "asekit/core/error.hpp"
 #include "asekit/io/number_format.hpp"
 

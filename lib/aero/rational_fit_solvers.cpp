@@ -2,7 +2,7 @@
 #include <cmath>
 #include <complex>
 
-#include "asekit/aero/constrained_lsq.hpp"
+#include "asekit/aero/detail/constrained_lsq.hpp"
 #include "asekit/aero/rational_fit.hpp"
 #include "asekit/core/error.hpp"
 #include "asekit/io/number_format.hpp"

@@ -1,4 +1,4 @@
-#include "asekit/aero/table_interpolation.hpp"
+#include "asekit/aero/detail/table_interpolation.hpp"
 
 #include <algorithm>
 

@@ -16,7 +16,7 @@
 
 #include "asekit/core/error.hpp"
 #include "asekit/core/limits.hpp"
-#include "asekit/io/mat_support.hpp"
+#include "asekit/io/detail/mat_support.hpp"
 
 namespace ase::mat_detail {
 

@@ -4,7 +4,7 @@
 
 #include "asekit/core/error.hpp"
 #include "asekit/io/atomic_file.hpp"
-#include "asekit/io/mat_support.hpp"
+#include "asekit/io/detail/mat_support.hpp"
 
 namespace ase {
 

@@ -6,7 +6,7 @@
 
 #include "asekit/core/error.hpp"
 #include "asekit/io/mat_file.hpp"
-#include "asekit/io/mat_support.hpp"
+#include "asekit/io/detail/mat_support.hpp"
 #include "asekit/io/detail/utf8.hpp"
 #include "asekit/core/limits.hpp"
 

@@ -1,4 +1,4 @@
-#include "asekit/io/mat_support.hpp"
+#include "asekit/io/detail/mat_support.hpp"
 
 #include <mutex>
 

@@ -8,7 +8,7 @@
 #include "asekit/core/error.hpp"
 #include "asekit/rotor/blade_section_aero.hpp"
 #include "asekit/rotor/elastic_blade_loads.hpp"
-#include "asekit/rotor/hub_kinematics.hpp"
+#include "asekit/rotor/detail/hub_kinematics.hpp"
 #include "asekit/linalg/gauss_legendre.hpp"
 
 namespace ase {
