@@ -1,7 +1,9 @@
 #pragma once
 // The tuning tests' plant: a 4-state two-mode oscillator (modes near 2 and 3 rad/s, lightly
 // damped, coupled), 2 inputs, 3 measurements, 1 disturbance, stable open loop, with a weighted
-// performance output z = [x1 + x3; u1; u2].
+// performance output z = [x1 + x3; u1; u2]; and a one-mode oscillator of given stiffness.
+#include <string>
+
 #include "asekit/control/h2_cost.hpp"
 
 namespace ase::control::test {
@@ -23,6 +25,23 @@ inline H2Plant two_mode_oscillator() {
   p.Dz.resize(3, 2);
   p.Dz << 0, 0, 1, 0, 0, 1;
   p.Wz = Eigen::Vector3d(1.0, 0.1, 0.2).asDiagonal();
+  return p;
+}
+
+/// x'' + 0.05 x' + stiffness x = u + w, measured x and x', z = [x; u] weighted [1, 0.3].
+inline H2Plant one_mode_oscillator(double stiffness, const std::string& name) {
+  H2Plant p;
+  p.name = name;
+  p.A.resize(2, 2);
+  p.A << 0, 1, -stiffness, -0.05;
+  p.B = Eigen::Vector2d(0, 1);
+  p.C = Eigen::Matrix2d::Identity();
+  p.G = Eigen::Vector2d(0, 1);
+  p.W = Eigen::MatrixXd::Identity(1, 1);
+  p.Cz.resize(2, 2);
+  p.Cz << 1, 0, 0, 0;
+  p.Dz = Eigen::Vector2d(0, 1);
+  p.Wz = Eigen::Vector2d(1, 0.3).asDiagonal();
   return p;
 }
 

@@ -4,26 +4,15 @@
 #include <gtest/gtest.h>
 
 #include "asekit/control/tuning_solvers.hpp"
+#include "oscillator_plant.hpp"
 
 namespace {
 
 using namespace ase::control;
 
 TuningProblem unreachable_damping() {
-  H2Plant p;
-  p.name = "slow";
-  p.A.resize(2, 2);
-  p.A << 0, 1, -1, -0.05;
-  p.B = Eigen::Vector2d(0, 1);
-  p.C = Eigen::Matrix2d::Identity();
-  p.G = Eigen::Vector2d(0, 1);
-  p.W = Eigen::MatrixXd::Identity(1, 1);
-  p.Cz.resize(2, 2);
-  p.Cz << 1, 0, 0, 0;
-  p.Dz = Eigen::Vector2d(0, 1);
-  p.Wz = Eigen::Vector2d(1, 0.3).asDiagonal();
   TuningProblem pb;
-  pb.plants = {p};
+  pb.plants = {ase::control::test::one_mode_oscillator(1.0, "slow")};
   Eigen::MatrixXd K(1, 2);
   K << -0.4, -0.6;
   pb.gain = StructuredGain::full(K);

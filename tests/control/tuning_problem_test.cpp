@@ -5,24 +5,14 @@
 
 #include <gtest/gtest.h>
 
+#include "oscillator_plant.hpp"
+
 namespace {
 
 using namespace ase::control;
 
 H2Plant oscillator(double stiffness, const std::string& name) {
-  H2Plant p;
-  p.name = name;
-  p.A.resize(2, 2);
-  p.A << 0, 1, -stiffness, -0.05;
-  p.B = Eigen::Vector2d(0, 1);
-  p.C = Eigen::Matrix2d::Identity();
-  p.G = Eigen::Vector2d(0, 1);
-  p.W = Eigen::MatrixXd::Identity(1, 1);
-  p.Cz.resize(2, 2);
-  p.Cz << 1, 0, 0, 0;
-  p.Dz = Eigen::Vector2d(0, 1);
-  p.Wz = Eigen::Vector2d(1, 0.3).asDiagonal();
-  return p;
+  return ase::control::test::one_mode_oscillator(stiffness, name);
 }
 
 TuningProblem two_plants(Aggregate agg) {

@@ -6,8 +6,8 @@
 #include <unistd.h>
 #include <cstdlib>
 #include <fstream>
-#include <stdexcept>
 #include <sstream>
+#include <stdexcept>
 
 namespace ase::test {
 
@@ -70,6 +70,31 @@ CommandResult run_tool(const std::string& tool, const std::string& args) {
   r.out = read_text(out);
   r.err = read_text(err);
   return r;
+}
+
+fs::path write_rectangular_wing(const fs::path& dir, const std::string& extra_cards) {
+  write_text(dir / "wing.bdf",
+             "AERO,0,1.,1.,1.225,1\n"
+             "CAERO1,100,1,0,8,4,,,1,+C\n"
+             "+C,0.,0.,0.,1.,0.,4.,0.,1.\n"
+             "PAERO1,1\n"
+             "SPLINE1,200,100,100,131,7\n"
+             "GRID,1,,0.,0.,0.\nGRID,2,,1.,0.,0.\nGRID,3,,0.,4.,0.\n"
+             "GRID,4,,1.,4.,0.\nGRID,5,,0.5,2.,0.\n"
+             "SET1,7,1,THRU,5\n"
+             "CORD2R,5,0,0.25,0.,0.,0.25,0.,1.,+R\n"
+             "+R,1.25,0.,0.\n"
+             "AESURF,1,flap,5,10\n"
+             "AELIST,10,100,THRU,131\n"
+             "GUST,1,1,1.,0.3,1.\n" +
+                 extra_cards);
+  std::ostringstream csv;
+  csv << "mode,freq_hz,generalized_mass,grid,t1,t2,t3,r1,r2,r3\n";
+  const double x[5] = {0.0, 1.0, 0.0, 1.0, 0.5};
+  for (int g = 0; g < 5; ++g) csv << "1,1,1," << g + 1 << ",0,0,1,0,0,0\n";
+  for (int g = 0; g < 5; ++g) csv << "2,2,1," << g + 1 << ",0,0," << -(x[g] - 0.25) << ",0,1,0\n";
+  write_text(dir / "modes.csv", csv.str());
+  return dir / "wing.bdf";
 }
 
 }  // namespace ase::test

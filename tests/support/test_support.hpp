@@ -35,6 +35,15 @@ std::string read_text(const std::filesystem::path& p);
 /// Writes `text` to `p` (replacing it); throws when the file cannot be written.
 void write_text(const std::filesystem::path& p, const std::string& text);
 
+/// Writes the doublet-lattice test wing into `dir` and returns the deck's path: a rectangular
+/// wing (semispan 4, chord 1, x-z symmetry: aspect ratio 8) of 8 x 4 boxes (CAERO1 100), a
+/// SPLINE1 on five grids, an AESURF `flap` whose AELIST holds every box and whose hinge (the y
+/// axis of CORD2R 5) is at x = 0.25, a GUST card (X0 = 0.3), then `extra_cards` (MKAERO1, ...);
+/// and `modes.csv` beside it: plunge (T3 = 1) and nose-up pitch about x = 0.25 (T3 =
+/// -(x - 0.25), R2 = 1).
+std::filesystem::path write_rectangular_wing(const std::filesystem::path& dir,
+                                             const std::string& extra_cards = "");
+
 }  // namespace ase::test
 
 /// First statement of a test that reads `required_path` (a file or folder under ../shared/data):

@@ -3,8 +3,6 @@
 // digit after the file round trip; bad input exits 2 with the file and the value named.
 #include <gtest/gtest.h>
 
-#include <fstream>
-
 #include "asekit/aero/gaf_file.hpp"
 #include "asekit/io/mode_shapes.hpp"
 #include "asekit/io/op4.hpp"
@@ -17,30 +15,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-/// A rectangular wing (semispan 4, chord 1, x-z symmetry) of 8 x 4 boxes with a flap over every
-/// box, a gust card and two modes (plunge, pitch about the quarter chord).
+/// The test wing of tests/support (a flap over every box, a gust card, plunge and pitch modes)
+/// with six (Mach, k) pairs.
 fs::path wing_deck(const fs::path& dir) {
-  std::ofstream(dir / "wing.bdf") << "AERO,0,1.,1.,1.225,1\n"
-                                     "CAERO1,100,1,0,8,4,,,1,+C\n"
-                                     "+C,0.,0.,0.,1.,0.,4.,0.,1.\n"
-                                     "PAERO1,1\n"
-                                     "SPLINE1,200,100,100,131,7\n"
-                                     "GRID,1,,0.,0.,0.\nGRID,2,,1.,0.,0.\nGRID,3,,0.,4.,0.\n"
-                                     "GRID,4,,1.,4.,0.\nGRID,5,,0.5,2.,0.\n"
-                                     "SET1,7,1,THRU,5\n"
-                                     "CORD2R,5,0,0.25,0.,0.,0.25,0.,1.,+R\n"
-                                     "+R,1.25,0.,0.\n"
-                                     "AESURF,1,flap,5,10\n"
-                                     "AELIST,10,100,THRU,131\n"
-                                     "GUST,1,1,1.,0.3,1.\n"
-                                     "MKAERO1,0.,0.5,,,,,,,+M\n"
-                                     "+M,0.,0.2,1.,,,,,\n";
-  std::ofstream csv(dir / "modes.csv");
-  csv << "mode,freq_hz,generalized_mass,grid,t1,t2,t3,r1,r2,r3\n";
-  const double x[5] = {0.0, 1.0, 0.0, 1.0, 0.5};
-  for (int g = 0; g < 5; ++g) csv << "1,1,1," << g + 1 << ",0,0,1,0,0,0\n";
-  for (int g = 0; g < 5; ++g) csv << "2,2,1," << g + 1 << ",0,0," << -(x[g] - 0.25) << ",0,1,0\n";
-  return dir / "wing.bdf";
+  return test::write_rectangular_wing(dir, "MKAERO1,0.,0.5,,,,,,,+M\n+M,0.,0.2,1.,,,,,\n");
 }
 
 TEST(AseDlm, GafFileHoldsTheLibraryForcesOfTheDeckPairs) {
