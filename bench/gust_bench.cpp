@@ -1,7 +1,7 @@
 // Continuous-gust RMS: the Lyapunov path (plant + Dryden filter, output covariance in the Schur
 // basis) against the LAPACK/SLICOT kernels it calls on the same augmented matrix (BM_SchurKernel:
 // DGEES + SB03MY), the full SB03MD solve Octave's lyap calls (BM_LyapunovKernel:
-// linalg::solve_lyapunov), and the frequency path, on random stable plants of 200 and 1000
+// solve_lyapunov), and the frequency path, on random stable plants of 200 and 1000
 // states (lightly damped modes in a random basis). gust_lyapunov / schur_kernel is the overhead
 // of asekit's assembly and output statistics.
 #include <benchmark/benchmark.h>
@@ -25,7 +25,7 @@ namespace {
 
 using namespace ase;
 
-gust::GustPlant random_plant(int n, int ny) {
+GustPlant random_plant(int n, int ny) {
   std::mt19937 rng(1234);
   std::normal_distribution<double> nd;
   Matrix J = Matrix::Zero(n, n);
@@ -39,7 +39,7 @@ gust::GustPlant random_plant(int n, int ny) {
   Matrix T(n, n);
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < n; ++j) T(i, j) = nd(rng) + (i == j ? 3.0 * std::sqrt(n) : 0.0);
-  gust::GustPlant p;
+  GustPlant p;
   p.A = T * J * T.inverse();
   p.g.resize(n);
   for (int i = 0; i < n; ++i) p.g(i) = nd(rng);
@@ -54,17 +54,17 @@ gust::GustPlant random_plant(int n, int ny) {
   return p;
 }
 
-const gust::Turbulence kDryden{gust::SpectrumKind::dryden, 762.0, 1.0, 200.0};
+const Turbulence kDryden{SpectrumKind::dryden, 762.0, 1.0, 200.0};
 
 void BM_GustLyapunov(benchmark::State& state) {
   const auto p = random_plant(static_cast<int>(state.range(0)), 5);
-  for (auto _ : state) benchmark::DoNotOptimize(gust::gust_response_lyapunov(p, kDryden, 6));
+  for (auto _ : state) benchmark::DoNotOptimize(gust_response_lyapunov(p, kDryden, 6));
 }
 
 /// The augmented matrix and noise input the gust path builds (n + 2 states with Dryden).
 void augmented(int n_plant, Matrix& Aa, Matrix& Ba) {
   const auto p = random_plant(n_plant, 5);
-  const auto f = gust::shaping_filter(kDryden, 6);
+  const auto f = shaping_filter(kDryden, 6);
   const int n = p.num_states(), nf = static_cast<int>(f.A.rows());
   Aa = Matrix::Zero(n + nf, n + nf);
   Ba = Matrix::Zero(n + nf, 1);
@@ -78,7 +78,7 @@ void BM_LyapunovKernel(benchmark::State& state) {
   Matrix Aa, Ba;
   augmented(static_cast<int>(state.range(0)), Aa, Ba);
   const Matrix Q = Ba * Ba.transpose();
-  for (auto _ : state) benchmark::DoNotOptimize(linalg::solve_lyapunov(Aa, Q));
+  for (auto _ : state) benchmark::DoNotOptimize(solve_lyapunov(Aa, Q));
 }
 
 /// The two library calls of the gust path alone: Schur form of Aa^T with vectors (DGEES) and
@@ -106,9 +106,9 @@ void BM_SchurKernel(benchmark::State& state) {
 
 void BM_GustFrequency(benchmark::State& state) {
   const auto p = random_plant(static_cast<int>(state.range(0)), 5);
-  gust::GustOptions o;
+  GustOptions o;
   o.relative_tolerance = 1e-6;
-  for (auto _ : state) benchmark::DoNotOptimize(gust::gust_response_frequency(p, kDryden, o));
+  for (auto _ : state) benchmark::DoNotOptimize(gust_response_frequency(p, kDryden, o));
 }
 
 BENCHMARK(BM_GustLyapunov)->Arg(200)->Arg(1000)->Unit(benchmark::kMillisecond);

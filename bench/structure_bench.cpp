@@ -23,7 +23,7 @@
 
 namespace {
 
-using namespace ase::structure;
+using namespace ase;
 
 // A clamped cantilever with every field active and cubic axial/torsion elements: 10 DOFs per
 // element, so about dofs/10 elements.

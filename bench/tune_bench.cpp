@@ -13,7 +13,7 @@
 
 namespace {
 
-using namespace ase::control;
+using namespace ase;
 
 H2Plant chain(int masses, double stiffness, const std::string& name) {
   const int n = 2 * masses;
@@ -86,7 +86,7 @@ void BM_LyapunovSolve(benchmark::State& state) {
   const H2Plant a = ctrl.augment(pb.plants[0]);
   const Eigen::MatrixXd Acl = a.A + a.B * ctrl.augmented_gain(pb.parameters()) * a.C;
   const Eigen::MatrixXd Q = a.G * a.G.transpose();
-  for (auto _ : state) benchmark::DoNotOptimize(ase::linalg::solve_lyapunov(Acl, Q));
+  for (auto _ : state) benchmark::DoNotOptimize(ase::solve_lyapunov(Acl, Q));
 }
 
 }  // namespace

@@ -1,5 +1,5 @@
 // ase-beam: natural modes and fan plots of structure (beam) model files.
-// parse -> ase::structure::structural_modes() (structure/structural_report.hpp) -> write_output;
+// parse -> ase::structural_modes() (structure/structural_report.hpp) -> write_output;
 // optional modal export. The same library call serves `ase-modes MODEL.yaml` for structure
 // models. Columns: docs/structure.md "Tool".
 #include <iostream>
@@ -19,7 +19,7 @@ int main(int argc, char** argv) {
   ase::tool::setup_app(app,
                        "ase-beam models/uniform_blade/uniform_blade.yaml --sweep "
                        "rotor_speed=0:2:50 --format csv -o fan.csv");
-  ase::structure::StructuralRun run;
+  ase::StructuralRun run;
   ase::tool::OutputOptions out;
   std::string model, exported;
   double speed = 0;
@@ -40,7 +40,7 @@ int main(int argc, char** argv) {
     if (*cn) run.count = count;
     run.export_path = exported;
     run.threads = out.threads;
-    const auto r = ase::structure::structural_modes(run);
+    const auto r = ase::structural_modes(run);
     ase::tool::write_output(out, r.document, ase::OutputFormat::text);
     if (!out.quiet)
       for (const auto& w : r.warnings) std::cerr << "ase-beam: warning: " << w << '\n';

@@ -45,7 +45,7 @@ int main(int argc, char** argv) {
   tool::setup_app(app,
                   "ase-gust plant.yaml --spectrum vonkarman --scale-length 762 --sigma 1 "
                   "--velocity 200 --outputs 'root_*' --format json");
-  gust::GustRunSpec s;
+  GustRunSpec s;
   tool::OutputOptions out;
   std::string study, psd_file, covariance_file, histories_file, method = "both";
   int psd_points = 400;
@@ -108,7 +108,7 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0, 1024));
   tool::add_output_options(app, out, "the result");
   return tool::run(app, argc, argv, [&] {
-    s.options.method = gust::method_from_string(method);
+    s.options.method = method_from_string(method);
     s.covariance = !covariance_file.empty();
     s.psd_points = psd_file.empty() ? 0 : psd_points;
     s.histories = !histories_file.empty();
@@ -117,14 +117,14 @@ int main(int argc, char** argv) {
       if (!s.plant.empty()) throw InputError("give either PLANT or --study, not both");
       if (s.discrete) throw InputError("--study runs continuous turbulence only (no --discrete)");
       const bool show = tool::progress_enabled(out.quiet);
-      doc = gust::run_gust_study_file(study, s, out.threads, [&](int d, int n) {
+      doc = run_gust_study_file(study, s, out.threads, [&](int d, int n) {
         if (show)
           std::cerr << "\rase-gust: case " << d << "/" << n << (d == n ? "\n" : "") << std::flush;
       });
     } else if (s.plant.empty()) {
       throw InputError("no PLANT given (or use --study FILE.yaml)");
     } else {
-      doc = gust::run_gust(s);
+      doc = run_gust(s);
     }
     if (!out.quiet)
       for (const auto& [key, value] : doc.metadata)

@@ -31,7 +31,7 @@ int main(int argc, char** argv) {
   app.add_option("--dominant", options.max_dominant, "dominant states listed per mode (default 3)")
       ->check(CLI::Range(1, 1000));
   // Structure (beam) model files: the structural path of lib/structure (docs/structure.md).
-  ase::structure::StructuralRun beam_run;
+  ase::StructuralRun beam_run;
   std::string export_path;
   double rotor_speed = 0;
   auto* speed_opt = app.add_option("--rotor-speed", rotor_speed,
@@ -42,12 +42,12 @@ int main(int argc, char** argv) {
                  "structure models: write the modal model (modes.mat, .yaml, .json, ...)");
   ase::tool::add_threads_option(app, out);  // structure models: the fan-plot sweep
   return ase::tool::run(app, argc, argv, [&] {
-    if (inputs.size() == 1 && ase::structure::is_structure_file(inputs.front())) {
+    if (inputs.size() == 1 && ase::is_structure_file(inputs.front())) {
       beam_run.model = inputs.front();
       beam_run.export_path = export_path;
       beam_run.threads = out.threads;
       if (*speed_opt) beam_run.rotor_speed = rotor_speed;
-      auto r = ase::structure::structural_modes(beam_run);
+      auto r = ase::structural_modes(beam_run);
       r.document.tool = "ase-modes";
       ase::tool::write_output(out, r.document, ase::OutputFormat::text);
       if (!out.quiet)

@@ -16,7 +16,6 @@
 
 namespace {
 using namespace ase;
-using namespace ase::gust;
 
 std::string num(double v) {
   return std::isfinite(v) ? format_double(v) : std::isnan(v) ? "nan" : v > 0 ? "inf" : "-inf";

@@ -74,13 +74,13 @@ int main(int argc, char** argv) {
     if (!lqr.empty() && !lqg.empty()) throw ase::InputError("give --lqr or --lqg, not both");
     std::ostringstream out;
     if (!lqg.empty()) {
-      ase::control::write_lqg_element(out, ase::read_state_space(lqg), lqg, split(ys), split(us),
+      ase::write_lqg_element(out, ase::read_state_space(lqg), lqg, split(ys), split(us),
                                       numbers(qs, "--q"), numbers(rs, "--r"), numbers(qns, "--qn"),
                                       numbers(rns, "--rn"));
       return emit(o.output, out.str());
     }
     if (!lqr.empty()) {
-      const Eigen::MatrixXd K = ase::control::lqr_design(ase::read_state_space(lqr),
+      const Eigen::MatrixXd K = ase::lqr_design(ase::read_state_space(lqr),
                                                          numbers(qs, "--q"), numbers(rs, "--r"));
       out << "# LQR gain u = K x (inputs x states of " << lqr << ")\nparameters:\n  K: [";
       for (Eigen::Index i = 0; i < K.rows(); ++i) {
@@ -93,14 +93,14 @@ int main(int argc, char** argv) {
       return emit(o.output, out.str());
     }
     if (file.empty()) throw ase::InputError("give a tuning file or --lqr/--lqg PLANT");
-    const auto study = ase::control::build_tuning_study(ase::control::read_tuning_spec(file),
+    const auto study = ase::build_tuning_study(ase::read_tuning_spec(file),
                                                         ase::open_relinearizable);
     auto opts = study.solver;
     if (ase::tool::progress_enabled(o.quiet))
       opts.progress = [](int it, double f) {
         std::cerr << "\riteration " << it << "  objective " << f << "   " << std::flush;
       };
-    const auto r = ase::control::solve(study.problem, opts);
+    const auto r = ase::solve(study.problem, opts);
     if (opts.progress) std::cerr << "\n";
     if (!o.quiet) {  // the summary the text tables leave out (JSON has it as metadata)
       for (const auto& v : r.start_violations)
@@ -109,11 +109,11 @@ int main(int argc, char** argv) {
                 << r.gradient_evaluations << " with gradient)\n";
     }
     if (!params.empty()) {
-      ase::control::write_tuned_parameters(out, study, r);
+      ase::write_tuned_parameters(out, study, r);
       emit(params, out.str());
     }
-    ase::control::write_tuning_files(study, r);
-    ase::tool::write_output(o, ase::control::tuning_report(study, &r), ase::OutputFormat::text);
+    ase::write_tuning_files(study, r);
+    ase::tool::write_output(o, ase::tuning_report(study, &r), ase::OutputFormat::text);
     if (r.infeasible)
       throw ase::NumericalError("tuning " + r.status +
                                 "; relax the constraint or change the controller structure");

@@ -32,13 +32,13 @@ int main(int argc, char** argv) {
     //    plant's gust-velocity disturbance. Its gust_rate and gust_accel columns (the fit's A1
     //    and A2 gust terms) are part of the gust: extract_gust_plant folds them in
     //    (docs/gust.md), as `ase-gust --gust-input gust` does.
-    ase::gust::GustPlantOptions gust_options;
+    ase::GustPlantOptions gust_options;
     gust_options.gust_input = "gust";
-    const ase::gust::GustPlant gp = ase::gust::extract_gust_plant(plant, gust_options);
-    ase::gust::Turbulence turbulence;
+    const ase::GustPlant gp = ase::extract_gust_plant(plant, gust_options);
+    ase::Turbulence turbulence;
     turbulence.velocity = fc.velocity;
-    const ase::gust::GustResult gust = ase::gust::gust_response(gp, turbulence);
-    for (const ase::gust::OutputStatistics& o : gust.primary().outputs)
+    const ase::GustResult gust = ase::gust_response(gp, turbulence);
+    for (const ase::OutputStatistics& o : gust.primary().outputs)
       std::printf("%-24s rms %.6g %s  N0 %.4g Hz\n", o.name.c_str(), o.rms, o.unit.c_str(), o.n0);
 
     // 4. The plant, with its signal names, units and operating point, as a MATLAB file.

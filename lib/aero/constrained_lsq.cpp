@@ -1,6 +1,6 @@
 #include "asekit/aero/detail/constrained_lsq.hpp"
 
-namespace ase::aero_detail {
+namespace ase::detail {
 
 std::optional<Eigen::MatrixXd> constrained_least_squares(const Eigen::MatrixXd& A,
                                                          const Eigen::MatrixXd& Y,
@@ -33,4 +33,4 @@ std::optional<Eigen::MatrixXd> constrained_least_squares(const Eigen::MatrixXd& 
   return Eigen::MatrixXd(x_p + N * z);
 }
 
-}  // namespace ase::aero_detail
+}  // namespace ase::detail

@@ -13,7 +13,7 @@ namespace ase {
 namespace {
 
 using json = nlohmann::json;
-using aero_detail::Reader;
+using detail::Reader;
 
 json matrix_tree(const Matrix& m) {
   json rows = json::array();

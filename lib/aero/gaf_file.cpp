@@ -15,7 +15,7 @@
 
 namespace ase {
 namespace fs = std::filesystem;
-using aero_detail::Reader;
+using detail::Reader;
 using json = nlohmann::json;
 
 namespace {
@@ -131,10 +131,10 @@ std::vector<StripShape> read_shape_csv(const fs::path& csv, std::size_t ns) {
 
 }  // namespace
 
-namespace aero_detail {
+namespace detail {
 // gaf_op4.cpp: the matrices of an OUTPUT4 file (the only use of io's OP4 reader).
 std::vector<ComplexMatrix> read_op4_matrices(const fs::path& op4, const std::string& name);
-}  // namespace aero_detail
+}  // namespace detail
 
 namespace {
 
@@ -156,7 +156,7 @@ GafSet read_op4_source(const Reader& r, const fs::path& dir) {
   if (!(refc > 0.0))
     r.fail("/op4/reference_chord",
            "no reference chord (AERO REFC in the deck, or reference_chord)");
-  const auto matrices = aero_detail::read_op4_matrices(op4, name);
+  const auto matrices = detail::read_op4_matrices(op4, name);
   GafSet set;
   try {
     set = gaf_set_from_qhh_matrices(matrices, pairs, refc, op4.string());

@@ -7,7 +7,7 @@
 #include "asekit/core/error.hpp"
 #include "asekit/io/op4.hpp"
 
-namespace ase::aero_detail {
+namespace ase::detail {
 
 std::vector<ComplexMatrix> read_op4_matrices(const std::filesystem::path& op4,
                                              const std::string& name) {
@@ -28,4 +28,4 @@ std::vector<ComplexMatrix> read_op4_matrices(const std::filesystem::path& op4,
   return out;
 }
 
-}  // namespace ase::aero_detail
+}  // namespace ase::detail

@@ -110,7 +110,7 @@ ComplexMatrix GafTable::interpolate(double kk, GafInterpolation method) const {
   std::vector<ComplexMatrix> ys;
   ys.reserve(k.size());
   for (int i = 0; i < num_k(); ++i) ys.push_back(all_columns(i));
-  return aero_detail::interpolate_matrices(k, ys, std::clamp(kk, k.front(), k.back()), method);
+  return detail::interpolate_matrices(k, ys, std::clamp(kk, k.front(), k.back()), method);
 }
 
 void GafSet::validate(const std::string& where) {
@@ -150,7 +150,7 @@ GafTable GafSet::at_mach(double mach, GafInterpolation method) const {
     for (std::size_t i = 0; i < out.k.size(); ++i) {
       std::vector<ComplexMatrix> ys;
       for (const auto& t : tables) ys.push_back((t.*member)[i]);
-      (out.*member)[i] = aero_detail::interpolate_matrices(machs, ys, mach, method);
+      (out.*member)[i] = detail::interpolate_matrices(machs, ys, mach, method);
     }
   };
   blend(&GafTable::qhh);

@@ -10,7 +10,7 @@
 namespace ase {
 namespace {
 
-using aero_detail::constrained_least_squares;
+using detail::constrained_least_squares;
 
 // The columns of one table fitted together (motion or gust columns).
 struct Block {

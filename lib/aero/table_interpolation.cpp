@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-namespace ase::aero_detail {
+namespace ase::detail {
 namespace {
 
 // Index i with xs[i] <= x <= xs[i+1].
@@ -58,4 +58,4 @@ ComplexMatrix interpolate_matrices(const std::vector<double>& xs,
          (h * h / 6.0) * ((a * a * a - a) * m[i] + (t * t * t - t) * m[i + 1]);
 }
 
-}  // namespace ase::aero_detail
+}  // namespace ase::detail

@@ -21,7 +21,7 @@ namespace {
 /// with numerator and denominator, `state_space` with A, B, C, D. The spellings of earlier
 /// releases (lead_lag zero/pole, notch zeta_zero/zeta_pole, gain `gain`, `ss`) are errors that
 /// say how to convert, so an old file cannot silently mean something else.
-control::ControllerElement read_loop_element(const aero_detail::Reader& r, const std::string& q) {
+ControllerElement read_loop_element(const detail::Reader& r, const std::string& q) {
   const Node e = r.at(q);
   if (!e.is_mapping()) e.fail_expected("a mapping {kind, parameters}");
   const std::string kind = e["kind"].text();
@@ -42,24 +42,24 @@ control::ControllerElement read_loop_element(const aero_detail::Reader& r, const
     return state_space_element(r.matrix(q + "/A", nx, nx), r.matrix(q + "/B", nx, nu),
                                r.matrix(q + "/C", ny, nx), r.matrix(q + "/D", ny, nu), where);
   }
-  control::ElementKind k{};
+  ElementKind k{};
   try {
-    k = control::element_kind_from_string(kind);
+    k = element_kind_from_string(kind);
   } catch (const InputError&) {
     e["kind"].fail_expected(
         "an element kind: gain, lead_lag, washout, first_order, notch, second_order, "
         "state_space or tf");
   }
-  const std::vector<std::string> names = control::element_parameter_names(k);
+  const std::vector<std::string> names = element_parameter_names(k);
   const char* hint = nullptr;
-  if (k == control::ElementKind::lead_lag && (e.has("zero") || e.has("pole")))
+  if (k == ElementKind::lead_lag && (e.has("zero") || e.has("pole")))
     hint = "lead_lag is k (T1 s + 1) / (T2 s + 1) with T1, T2 in s; the earlier "
            "(s/zero + 1)/(s/pole + 1) is k = 1, T1 = 1/zero, T2 = 1/pole";
-  else if (k == control::ElementKind::notch && (e.has("zeta_zero") || e.has("zeta_pole")))
+  else if (k == ElementKind::notch && (e.has("zeta_zero") || e.has("zeta_pole")))
     hint = "notch takes omega (rad/s), zeta_z and zeta_p (zeta_zero and zeta_pole renamed)";
   else if (e.has("gain"))
     hint = "the gain of an element is `k` (asekit's controller vocabulary, as ase-tune writes)";
-  else if (k == control::ElementKind::first_order && e.has("pole"))
+  else if (k == ElementKind::first_order && e.has("pole"))
     hint = "first_order is k / (tau s + 1) with tau in s; the earlier pole/(s + pole) is "
            "k = 1, tau = 1/pole";
   if (hint) e.fail(hint);
@@ -77,7 +77,7 @@ control::ControllerElement read_loop_element(const aero_detail::Reader& r, const
 }
 /// Reads `actuators` (a mapping surface -> {numerator, denominator}); the outputs are read by
 /// the caller, which has the mode shapes; here only their layout is checked.
-void read_channels(const aero_detail::Reader& r, AeroelasticSetup& s) {
+void read_channels(const detail::Reader& r, AeroelasticSetup& s) {
   if (r.has("/actuators")) {
     const Node a = r.at("/actuators");
     if (!a.is_mapping()) a.fail_expected("a mapping surface -> {numerator, denominator}");
@@ -132,7 +132,7 @@ void read_channels(const aero_detail::Reader& r, AeroelasticSetup& s) {
 /// `structure: modal:` {file: CSV with columns generalized_mass and radians_per_s (a Nastran
 /// modes table), or mass: [...] and frequencies: [...] (rad/s) or frequencies_hz: [...]};
 /// diagonal modal mass and stiffness m_i omega_i^2, no damping unless `damping:` is given.
-void read_modal_structure(const aero_detail::Reader& r, const std::filesystem::path& dir,
+void read_modal_structure(const detail::Reader& r, const std::filesystem::path& dir,
                           AeroelasticSetup& s) {
   const std::string p = "/structure/modal";
   r.keys(p, {"unit", "mass_matrix", "stiffness_matrix", "damping_matrix", "file", "mass",
@@ -194,7 +194,7 @@ void read_modal_structure(const aero_detail::Reader& r, const std::filesystem::p
 /// doublet-lattice method at the Mach of `/aero/mach` (the deck's MKAERO pairs at that Mach, or
 /// its k list with `k:`; every deck pair without `mach:`). Without `structure: modal:` the
 /// structure is the modes file's: M = diag(generalized mass), K = diag(m (2 pi f)^2).
-GafSet read_dlm_source(const aero_detail::Reader& r, const std::filesystem::path& dir,
+GafSet read_dlm_source(const detail::Reader& r, const std::filesystem::path& dir,
                        bool structure_from_modes, AeroelasticSetup& s) {
   if (!r.has("/aero/modes"))
     r.fail("/aero/modes", "a doublet-lattice source (`aero: dlm:`) needs the mode shapes file");
@@ -250,7 +250,7 @@ GafSet read_dlm_source(const aero_detail::Reader& r, const std::filesystem::path
 /// M = [m, -m x_a b; -m x_a b, m r_a^2 b^2], K = diag(m omega_h^2, m r_a^2 b^2 omega_a^2). The
 /// minus sign: the c.g. x_a b aft of the axis moves DOWN by x_a b theta when the nose pitches up.
 /// Mass from `mass` (kg/m) or `mass_ratio` mu = m / (pi rho b^2) at the file's density.
-void read_typical_section(const aero_detail::Reader& r, double b, double rho, AeroelasticSetup& s) {
+void read_typical_section(const detail::Reader& r, double b, double rho, AeroelasticSetup& s) {
   const std::string p = "/structure/typical_section";
   r.keys(p, {"static_unbalance", "radius_of_gyration", "mass", "mass_ratio", "pitch_frequency",
              "pitch_frequency_hz", "plunge_frequency", "frequency_ratio"});
@@ -287,7 +287,7 @@ void read_typical_section(const aero_detail::Reader& r, double b, double rho, Ae
 
 /// Sensor and load outputs as rows over the modal coordinates (models without mode shapes):
 /// sensors {name, row: [phi_1..phi_n], unit}, loads {name, row: [S_1..S_n], unit}.
-void read_row_outputs(const aero_detail::Reader& r, int n, StructuralOutputs& out) {
+void read_row_outputs(const detail::Reader& r, int n, StructuralOutputs& out) {
   const auto row_of = [&](const std::string& p) {
     if (r.has(p + "/y") || r.has(p + "/x"))
       r.fail(p,
@@ -338,7 +338,7 @@ bool is_aeroelastic_file(const std::filesystem::path& path) {
 }
 
 AeroelasticSetup read_aeroelastic_file(const std::filesystem::path& path) {
-  const aero_detail::Reader r{Document::load(path)};
+  const detail::Reader r{Document::load(path)};
   r.doc.require_kind("aeroelastic", "an aeroelastic model file");
   r.keys("/", {"asekit", "kind", "name", "units", "density", "structure", "aero", "fit",
                "actuators", "outputs", "control_loops"});
@@ -475,10 +475,10 @@ AeroelasticSetup read_aeroelastic_file(const std::filesystem::path& path) {
 
   // Structure: a beam model file and the modes kept.
   const std::filesystem::path beam_path = path.parent_path() / r.text("/structure/file");
-  structure::BeamFile bf = structure::read_beam_file(beam_path);
+  BeamFile bf = read_beam_file(beam_path);
   if (r.has("/structure/modes")) bf.selection.count = r.at("/structure/modes").integer(1, 10000);
-  const structure::BeamMatrices bm = structure::assemble(bf.beam);
-  const structure::ModalModel mm = structure::make_modal_model(bm, 0.0, bf.selection);
+  const BeamMatrices bm = assemble(bf.beam);
+  const ModalModel mm = make_modal_model(bm, 0.0, bf.selection);
   s.structure = ModalStructure::from_second_order(mm.model);
   read_damping();
 

@@ -12,8 +12,6 @@ namespace ase {
 
 namespace {
 
-using control::ControllerElement;
-using control::ElementKind;
 
 std::vector<int> first_indices(Eigen::Index n) {
   std::vector<int> v(static_cast<std::size_t>(n));
@@ -26,9 +24,9 @@ void require_finite(const Matrix& m, const char* name, const std::string& where)
 }
 
 /// second after first: x = [x1; x2].
-control::Realization cascade(const control::Realization& a, const control::Realization& b) {
+Realization cascade(const Realization& a, const Realization& b) {
   const Eigen::Index n1 = a.A.rows(), n2 = b.A.rows();
-  control::Realization s{Matrix::Zero(n1 + n2, n1 + n2), Matrix::Zero(n1 + n2, a.B.cols()),
+  Realization s{Matrix::Zero(n1 + n2, n1 + n2), Matrix::Zero(n1 + n2, a.B.cols()),
                          Matrix::Zero(b.C.rows(), n1 + n2), b.D * a.D};
   s.A.topLeftCorner(n1, n1) = a.A;
   s.A.bottomLeftCorner(n2, n1) = b.B * a.C;
@@ -54,7 +52,7 @@ SignalList numbered(const std::string& base, Eigen::Index n, const std::string& 
   return v;
 }
 
-StateSpace to_model(const control::Realization& r, const std::string& prefix, SignalList inputs,
+StateSpace to_model(const Realization& r, const std::string& prefix, SignalList inputs,
                     SignalList outputs) {
   SignalList states;
   for (Eigen::Index i = 0; i < r.A.rows(); ++i)
@@ -67,8 +65,8 @@ StateSpace to_model(const control::Realization& r, const std::string& prefix, Si
 
 ControllerElement loop_element(ElementKind kind, std::vector<double> theta,
                                const std::string& where) {
-  const auto names = control::element_parameter_names(kind);
-  const std::string w = where + " (" + control::to_string(kind) + ")";
+  const auto names = element_parameter_names(kind);
+  const std::string w = where + " (" + to_string(kind) + ")";
   if (kind == ElementKind::state_space || theta.size() != names.size())
     throw InputError(w + ": " + std::to_string(theta.size()) + " parameters, expected " +
                      std::to_string(names.size()));
@@ -84,7 +82,7 @@ ControllerElement loop_element(ElementKind kind, std::vector<double> theta,
                                                          : "a finite value"));
   }
   return ControllerElement::siso(
-      control::to_string(kind), kind, 0, 0,
+      to_string(kind), kind, 0, 0,
       Eigen::Map<const Eigen::VectorXd>(theta.data(), static_cast<Eigen::Index>(theta.size())));
 }
 
@@ -140,7 +138,7 @@ ControllerElement state_space_element(const Matrix& A, const Matrix& B, const Ma
 }
 
 StateSpace control_element_model(const ControllerElement& e) {
-  const control::Realization r = e.realize(e.theta);
+  const Realization r = e.realize(e.theta);
   return to_model(r, "element", numbered("in", r.B.cols(), "control-law input"),
                   numbered("out", r.C.rows(), "control-law output"));
 }
@@ -148,15 +146,15 @@ StateSpace control_element_model(const ControllerElement& e) {
 StateSpace control_loop_model(const ControlLoop& loop) {
   const std::string where = "control loop '" + loop.name + "'";
   if (loop.elements.empty()) throw InputError(where + ": no elements");
-  control::Realization chain;
+  Realization chain;
   for (std::size_t i = 0; i < loop.elements.size(); ++i) {
-    const control::Realization r = loop.elements[i].realize(loop.elements[i].theta);
+    const Realization r = loop.elements[i].realize(loop.elements[i].theta);
     const Eigen::Index width =
         i == 0 ? static_cast<Eigen::Index>(loop.from.size()) : chain.C.rows();
     if (r.B.cols() != width)
       throw InputError(
           where + ", element " + std::to_string(i + 1) + " (" +
-          control::to_string(loop.elements[i].kind) + "): " + std::to_string(r.B.cols()) +
+          to_string(loop.elements[i].kind) + "): " + std::to_string(r.B.cols()) +
           " inputs, expected " + std::to_string(width) +
           (i == 0 ? " (the signals of `from`)" : " (the outputs of the element before)"));
     chain = i == 0 ? r : cascade(chain, r);

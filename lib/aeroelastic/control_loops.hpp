@@ -30,28 +30,28 @@ struct ControlLoop {
   std::string name;               ///< the controller output is reported as `<name>` (SISO)
   std::vector<std::string> from;  ///< plant outputs read (e.g. `tip_te_acc`)
   std::vector<std::string> to;    ///< plant inputs driven (e.g. `flap_cmd`)
-  std::vector<control::ControllerElement> elements;  ///< inputs/outputs: 0..m-1, 0..l-1
+  std::vector<ControllerElement> elements;  ///< inputs/outputs: 0..m-1, 0..l-1
 };
 
 /// A SISO fixed-form element with the given parameters (in the order of
-/// control::element_parameter_names), for chains and tests.
+/// element_parameter_names), for chains and tests.
 /// @throws InputError naming `where` for a wrong parameter count or a non-positive time
 /// constant, frequency or pole damping.
-control::ControllerElement loop_element(control::ElementKind kind, std::vector<double> theta,
+ControllerElement loop_element(ElementKind kind, std::vector<double> theta,
                                         const std::string& where);
 /// A state_space element realizing numerator / denominator (coefficients highest power first,
 /// degree of the numerator <= that of the denominator) in controllable canonical form.
 /// @throws InputError naming `where` for an improper or non-finite transfer function.
-control::ControllerElement transfer_function_element(std::vector<double> numerator,
+ControllerElement transfer_function_element(std::vector<double> numerator,
                                                      std::vector<double> denominator,
                                                      const std::string& where);
 /// A state_space element (A n x n, B n x m, C l x n, D l x m).
 /// @throws InputError naming `where` for inconsistent sizes or non-finite entries.
-control::ControllerElement state_space_element(const Matrix& A, const Matrix& B, const Matrix& C,
+ControllerElement state_space_element(const Matrix& A, const Matrix& B, const Matrix& C,
                                                const Matrix& D, const std::string& where);
 
 /// The element as a state-space model with inputs `in1..` (or `in`) and outputs `out1..`.
-StateSpace control_element_model(const control::ControllerElement& e);
+StateSpace control_element_model(const ControllerElement& e);
 
 /// The loop's series chain with inputs named as `from` and outputs named as `to`.
 /// @throws InputError when the widths of consecutive elements do not match.

@@ -7,7 +7,7 @@
 
 namespace ase {
 
-StripModel wing_strip_model(const structure::ModalModel& mm, double span,
+StripModel wing_strip_model(const ModalModel& mm, double span,
                             const WingStripOptions& o) {
   if (o.strips < 1 || !(span > 0.0))
     throw InputError("wing strips: need strips >= 1 and span > 0 (found " +
@@ -56,7 +56,7 @@ namespace ase {
 
 namespace {
 
-double property(const structure::PropertyTable& t, double xi) { return t.empty() ? 0.0 : t.at(xi); }
+double property(const PropertyTable& t, double xi) { return t.empty() ? 0.0 : t.at(xi); }
 
 /// First and second derivatives at x of the cubic through the values f at 4 points of
 /// [xa, xa + h] (exact for the element polynomials: w' is quadratic, phi at most cubic).
@@ -82,15 +82,15 @@ void check_station(double y, double span, const std::string& what) {
 
 }  // namespace
 
-StructuralOutputs wing_structural_outputs(const structure::ModalModel& mm,
-                                          const structure::BeamModel& beam,
+StructuralOutputs wing_structural_outputs(const ModalModel& mm,
+                                          const BeamModel& beam,
                                           const WingStripOptions& o, const std::vector<double>& k,
                                           const std::vector<SensorPoint>& sensors,
                                           const std::vector<LoadStation>& loads) {
   const double span = beam.length;
   const double lref = beam.reference_length > 0.0 ? beam.reference_length : beam.length;
   const int n = mm.num_modes(), nl = static_cast<int>(loads.size());
-  const structure::SectionTables& p = beam.properties;
+  const SectionTables& p = beam.properties;
   StructuralOutputs out;
   out.sensors = sensors;
   out.loads = loads;
@@ -155,7 +155,7 @@ StructuralOutputs wing_structural_outputs(const structure::ModalModel& mm,
             (m * xcg * sh(2, j) + m * (xcg * xcg + ky * ky + kz * kz) * sh(3, j)) * dy;
       }
     }
-    for (const structure::PointMass& pm : beam.masses) {
+    for (const PointMass& pm : beam.masses) {
       if (!(pm.x > y0)) continue;
       const Matrix sh = mm.shapes_at(pm.x);
       const double oy = pm.offset[1];

@@ -29,7 +29,7 @@ struct WingStripOptions {
 };
 
 /// The strip model; mode names follow the modal model's DOF names.
-StripModel wing_strip_model(const structure::ModalModel& mm, double span,
+StripModel wing_strip_model(const ModalModel& mm, double span,
                             const WingStripOptions& o);
 
 }  // namespace ase
@@ -47,8 +47,8 @@ namespace ase {
 /// frequencies k. Only the flap (w) and torsion (phi) fields carry loads. A station's aerodynamic
 /// load takes the strips whose centre lies outboard of it: put stations on strip boundaries.
 /// @throws InputError for a station or sensor outside [0, span] or duplicate names.
-StructuralOutputs wing_structural_outputs(const structure::ModalModel& mm,
-                                          const structure::BeamModel& beam,
+StructuralOutputs wing_structural_outputs(const ModalModel& mm,
+                                          const BeamModel& beam,
                                           const WingStripOptions& o, const std::vector<double>& k,
                                           const std::vector<SensorPoint>& sensors,
                                           const std::vector<LoadStation>& loads);

@@ -10,7 +10,7 @@
 #include "asekit/analysis/time_response.hpp"
 #include "asekit/core/error.hpp"
 
-namespace ase::gust {
+namespace ase {
 namespace {
 
 std::string fmt(double v) {
@@ -136,4 +136,4 @@ DiscreteGustResult discrete_gust_response(const GustPlant& plant,
   return result;
 }
 
-}  // namespace ase::gust
+}  // namespace ase

@@ -12,7 +12,7 @@
 
 #include "asekit/analysis/gust_plant.hpp"
 
-namespace ase::gust {
+namespace ase {
 
 /// CS-25.341(a)(5)(i) reference gust velocity U_ref (m/s, EAS) at an altitude (m):
 /// 17.07 m/s (56 ft/s) at sea level, reduced linearly to 13.41 m/s (44 ft/s) at 4572 m
@@ -66,4 +66,4 @@ DiscreteGustResult discrete_gust_response(const GustPlant& plant,
 /// The default gradient set (12 values, 9..107 m).
 std::vector<double> default_gradients();
 
-}  // namespace ase::gust
+}  // namespace ase

@@ -15,7 +15,7 @@
 #include "asekit/analysis/gust_statistics.hpp"
 #include "asekit/core/error.hpp"
 
-namespace ase::gust {
+namespace ase {
 namespace {
 
 using cd = std::complex<double>;
@@ -343,4 +343,4 @@ std::vector<double> default_psd_grid(const GustPlant& plant, const Turbulence& t
   return w;
 }
 
-}  // namespace ase::gust
+}  // namespace ase

@@ -9,7 +9,7 @@
 #include "asekit/core/error.hpp"
 #include "asekit/core/frequency_damping.hpp"
 
-namespace ase::gust {
+namespace ase {
 namespace {
 
 std::string names_of(const SignalList& list) {
@@ -261,4 +261,4 @@ void require_stable_eigenvalues(const ComplexVector& eigenvalues, double margin)
   throw InputError(os.str());
 }
 
-}  // namespace ase::gust
+}  // namespace ase

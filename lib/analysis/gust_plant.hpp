@@ -9,7 +9,7 @@
 
 #include "asekit/core/state_space.hpp"
 
-namespace ase::gust {
+namespace ase {
 
 struct GustPlantOptions {
   /// Name of the gust-velocity input: a disturbance (column of G/H) or a control input (column
@@ -73,4 +73,4 @@ void require_stable(const GustPlant& plant, double margin = 0.0);
 /// The same check on eigenvalues already computed.
 void require_stable_eigenvalues(const ComplexVector& eigenvalues, double margin = 0.0);
 
-}  // namespace ase::gust
+}  // namespace ase

@@ -10,7 +10,7 @@
 #include "asekit/core/error.hpp"
 #include "asekit/linalg/lyapunov.hpp"
 
-namespace ase::gust {
+namespace ase {
 
 std::string_view to_string(Method m) {
   switch (m) {
@@ -60,7 +60,7 @@ void fill_statistics(MethodResult& r, const GustPlant& plant, const Matrix& cova
 namespace {
 
 /// The Lyapunov path. Only the output covariances are needed, so they are computed in the
-/// Schur basis of the augmented matrix (linalg::output_covariance: no n x n transformations of
+/// Schur basis of the augmented matrix (output_covariance: no n x n transformations of
 /// the right-hand side and the solution). With `check_stability` the plant's stability is
 /// checked on the eigenvalues of that Schur form (the augmented matrix: the plant's eigenvalues
 /// and the strictly stable filter's) before the solution is used: the check then costs no
@@ -82,12 +82,12 @@ MethodResult lyapunov_path(const GustPlant& plant, const Turbulence& turbulence,
   Matrix outputs(2 * ny, na);
   outputs.topRows(ny) = Ca;
   outputs.bottomRows(ny) = Ca * Aa;
-  const auto lyap = linalg::output_covariance(Aa, Ba, outputs);
-  if (check_stability && lyap.status != linalg::LyapunovStatus::schur_failed)
+  const auto lyap = output_covariance(Aa, Ba, outputs);
+  if (check_stability && lyap.status != LyapunovStatus::schur_failed)
     require_stable_eigenvalues(lyap.eigenvalues);
   if (!lyap.ok())
     throw NumericalError("gust Lyapunov solve failed: " +
-                         std::string(linalg::to_string(lyap.status)));
+                         std::string(to_string(lyap.status)));
   const Matrix cov = lyap.P.topLeftCorner(ny, ny);
   // y' is white (infinite variance) where Ca Ba != 0.
   const Vector direct = Ca * Ba;
@@ -140,4 +140,4 @@ GustResult gust_response(const GustPlant& plant, const Turbulence& turbulence,
   return out;
 }
 
-}  // namespace ase::gust
+}  // namespace ase

@@ -18,7 +18,7 @@
 #include "asekit/analysis/gust_plant.hpp"
 #include "asekit/analysis/gust_spectrum.hpp"
 
-namespace ase::gust {
+namespace ase {
 
 enum class Method { lyapunov, frequency, both };
 std::string_view to_string(Method m);
@@ -105,4 +105,4 @@ PsdTable output_psd(const GustPlant& plant, const Turbulence& turbulence,
 std::vector<double> default_psd_grid(const GustPlant& plant, const Turbulence& turbulence,
                                      int points);
 
-}  // namespace ase::gust
+}  // namespace ase

@@ -11,7 +11,7 @@
 #include "asekit/core/error.hpp"
 #include "asekit/linalg/lyapunov.hpp"
 
-namespace ase::gust {
+namespace ase {
 namespace {
 
 std::string fmt(double v) {
@@ -58,7 +58,7 @@ ShapingFilter cascade(const RationalShape& shape, double gain, double tau) {
 
 double filter_variance(const RationalShape& shape) {
   const ShapingFilter f = cascade(shape, 1.0, 1.0);
-  const auto lyap = linalg::solve_lyapunov(f.A, f.B * f.B.transpose());
+  const auto lyap = solve_lyapunov(f.A, f.B * f.B.transpose());
   return (f.C * lyap.X * f.C.transpose())(0, 0);
 }
 
@@ -230,4 +230,4 @@ ShapingFilter shaping_filter(const Turbulence& t, int von_karman_order) {
   return cascade(shape, t.sigma * std::sqrt(tau), tau);
 }
 
-}  // namespace ase::gust
+}  // namespace ase

@@ -19,7 +19,7 @@
 
 #include "asekit/core/state_space.hpp"
 
-namespace ase::gust {
+namespace ase {
 
 enum class SpectrumKind { dryden, von_karman };
 
@@ -79,4 +79,4 @@ struct ShapingFilter {
 /// @throws InputError from validate() or rational_shape().
 ShapingFilter shaping_filter(const Turbulence& t, int von_karman_order);
 
-}  // namespace ase::gust
+}  // namespace ase

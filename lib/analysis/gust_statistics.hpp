@@ -6,7 +6,7 @@
 
 #include "asekit/analysis/gust_rms.hpp"
 
-namespace ase::gust {
+namespace ase {
 
 void fill_statistics(MethodResult& r, const GustPlant& plant, const Matrix& covariance,
                      const Vector& rate_variance, double sigma_w);
@@ -24,4 +24,4 @@ MethodResult frequency_path(const GustPlant& plant, const Turbulence& turbulence
                             const GustOptions& options, const ComplexVector& eigenvalues,
                             const GustFrequencyResponse& response);
 
-}  // namespace ase::gust
+}  // namespace ase

@@ -6,7 +6,7 @@
 #include "asekit/analysis/study.hpp"
 #include "asekit/core/error.hpp"
 
-namespace ase::gust {
+namespace ase {
 
 std::vector<GustStudyOutcome> run_gust_study(const std::vector<GustPlant>& plants,
                                              const std::vector<GustStudyCase>& cases,
@@ -56,4 +56,4 @@ std::vector<GustStudyOutcome> run_gust_study(const std::vector<GustPlant>& plant
   return out;
 }
 
-}  // namespace ase::gust
+}  // namespace ase

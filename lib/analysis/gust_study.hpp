@@ -11,7 +11,7 @@
 
 #include "asekit/analysis/gust_rms.hpp"
 
-namespace ase::gust {
+namespace ase {
 
 struct GustStudyCase {
   int plant = 0;  ///< index into the plant list
@@ -38,4 +38,4 @@ std::vector<GustStudyOutcome> run_gust_study(const std::vector<GustPlant>& plant
                                              const GustOptions& options, int threads = 0,
                                              const std::function<void(int, int)>& progress = {});
 
-}  // namespace ase::gust
+}  // namespace ase

@@ -10,7 +10,7 @@
 #include "asekit/core/error.hpp"
 #include "asekit/linalg/lyapunov.hpp"
 
-namespace ase::gust {
+namespace ase {
 
 using cd = std::complex<double>;
 
@@ -60,7 +60,7 @@ MethodResult ModalGustPlant::lyapunov(const Turbulence& turbulence, int von_karm
   const int no = 2 * ny;
   // Filter covariance and the Sylvester block P12 = X Y (rows Y_i from one triangular solve
   // each: the cascade's A_f is lower triangular).
-  const Matrix P22 = linalg::solve_lyapunov(f.A, f.B * f.B.transpose()).X;
+  const Matrix P22 = solve_lyapunov(f.A, f.B * f.B.transpose()).X;
   const Vector c = P22 * f.C.transpose();
   const bool lower = f.A.isLowerTriangular(0.0);
   ComplexMatrix Y(n, nf), L(nf, nf);
@@ -180,4 +180,4 @@ std::vector<GustResult> gust_response_variants(const GustPlant& plant,
   return out;
 }
 
-}  // namespace ase::gust
+}  // namespace ase

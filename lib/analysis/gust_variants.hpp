@@ -26,7 +26,7 @@
 
 #include "asekit/analysis/gust_rms.hpp"
 
-namespace ase::gust {
+namespace ase {
 
 /// The plant in modal coordinates, ready for any number of variants. Holds a reference to
 /// `plant`, which must outlive it. Thread-safe after construction (const members only).
@@ -77,4 +77,4 @@ std::vector<GustResult> gust_response_variants(const GustPlant& plant,
                                                const GustOptions& options, int threads = 0,
                                                VariantsReport* report = nullptr);
 
-}  // namespace ase::gust
+}  // namespace ase

@@ -4,7 +4,7 @@
 
 #include <limits>
 
-namespace ase::control {
+namespace ase {
 
 namespace {
 
@@ -455,4 +455,4 @@ StateSpace controller_state_space(const ControllerStructure& structure, const Ei
                                           in, out);
 }
 
-}  // namespace ase::control
+}  // namespace ase

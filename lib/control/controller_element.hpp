@@ -36,7 +36,7 @@
 #include <string>
 #include <vector>
 
-namespace ase::control {
+namespace ase {
 
 enum class ElementKind { gain, lead_lag, washout, first_order, notch, second_order, state_space };
 
@@ -109,4 +109,4 @@ StateSpace controller_state_space(const ControllerStructure& structure, const Ei
                                   const std::vector<std::string>& measured,
                                   const std::vector<std::string>& inputs);
 
-}  // namespace ase::control
+}  // namespace ase

@@ -8,7 +8,7 @@
 #include <complex>
 #include <vector>
 
-namespace ase::control {
+namespace ase {
 
 DampingEvaluation evaluate_damping(const H2Plant& plant, const Eigen::MatrixXd& K,
                                    const DampingRequirement& req) {
@@ -71,4 +71,4 @@ DampingEvaluation evaluate_damping(const H2Plant& plant, const Eigen::MatrixXd& 
   return e;
 }
 
-}  // namespace ase::control
+}  // namespace ase

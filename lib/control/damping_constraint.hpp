@@ -17,7 +17,7 @@
 
 #include <Eigen/Dense>
 
-namespace ase::control {
+namespace ase {
 
 struct DampingRequirement {
   double zeta_min = 0;   ///< minimum damping ratio (set < -1 to disable)
@@ -42,4 +42,4 @@ struct DampingEvaluation {
 DampingEvaluation evaluate_damping(const H2Plant& plant, const Eigen::MatrixXd& K,
                                    const DampingRequirement& req);
 
-}  // namespace ase::control
+}  // namespace ase

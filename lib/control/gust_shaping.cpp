@@ -4,13 +4,13 @@
 
 #include <algorithm>
 
-namespace ase::control {
+namespace ase {
 
 StateSpace shape_gust(const StateSpace& plant, const GustShaping& shaping) {
   const int ig = require_signal(plant.disturbances(), shaping.input, "gust disturbance");
   const int ir = find_signal(plant.disturbances(), shaping.input + "_rate");
   const int ia = find_signal(plant.disturbances(), shaping.input + "_accel");
-  gust::Turbulence t = shaping.turbulence;
+  Turbulence t = shaping.turbulence;
   if (t.velocity <= 0) {
     const auto v = plant.operating_point().get("V");
     if (!v)
@@ -18,7 +18,7 @@ StateSpace shape_gust(const StateSpace& plant, const GustShaping& shaping) {
                        "': the plant's operating point has no V; give the velocity");
     t.velocity = *v;
   }
-  const auto f = gust::shaping_filter(t, shaping.order);
+  const auto f = shaping_filter(t, shaping.order);
   Matrix Af = f.A, Bf = f.B, Cf = f.C;
   auto uses = [&](int i) {
     return i >= 0 && (plant.G().col(i).cwiseAbs().maxCoeff() > 0 ||
@@ -79,7 +79,7 @@ StateSpace shape_gust(const StateSpace& plant, const GustShaping& shaping) {
   }
   Signal n;
   n.name = shaping.input + "_white";
-  n.description = "unit white noise driving the " + std::string(gust::to_string(t.kind)) +
+  n.description = "unit white noise driving the " + std::string(to_string(t.kind)) +
                   " gust filter (sigma = " + std::to_string(t.sigma) + " m/s)";
   Matrix B = Matrix::Zero(nx + nf, plant.num_inputs());
   B.topRows(nx) = plant.B();
@@ -87,4 +87,4 @@ StateSpace shape_gust(const StateSpace& plant, const GustShaping& shaping) {
                     plant.operating_point());
 }
 
-}  // namespace ase::control
+}  // namespace ase

@@ -20,17 +20,17 @@
 
 #include <string>
 
-namespace ase::control {
+namespace ase {
 
 struct GustShaping {
   std::string input = "gust";   ///< the plant's gust-velocity disturbance
-  gust::Turbulence turbulence;  ///< velocity 0 = take V from the plant's operating point
+  Turbulence turbulence;  ///< velocity 0 = take V from the plant's operating point
   int order = 3;                ///< von Karman fit order (Dryden is exact, order 2)
   double rolloff = 0;           ///< omega_r in rad/s (0 = automatic)
 };
 
 /// @throws SignalError when the plant has no disturbance named `input`; InputError when V is
-/// neither given nor in the operating point, or from gust::shaping_filter.
+/// neither given nor in the operating point, or from shaping_filter.
 StateSpace shape_gust(const StateSpace& plant, const GustShaping& shaping);
 
-}  // namespace ase::control
+}  // namespace ase

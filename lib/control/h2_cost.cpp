@@ -6,7 +6,7 @@
 #include <cmath>
 #include <limits>
 
-namespace ase::control {
+namespace ase {
 
 namespace {
 void expect(const Eigen::MatrixXd& M, Eigen::Index r, Eigen::Index c, const std::string& what,
@@ -73,7 +73,7 @@ H2Evaluation evaluate_h2(const H2Plant& plant, const Eigen::MatrixXd& K, bool gr
     return e;
   }
   const Eigen::MatrixXd GWG = plant.G * plant.W * plant.G.transpose();
-  e.P = linalg::solve_lyapunov(Acl, GWG).X;
+  e.P = solve_lyapunov(Acl, GWG).X;
   const Eigen::MatrixXd WzC = plant.Wz * Ccl;
   e.J = (Ccl.transpose() * WzC * e.P).trace();
   // Next to the stability boundary the Lyapunov solution loses its sign (P indefinite): a
@@ -85,16 +85,16 @@ H2Evaluation evaluate_h2(const H2Plant& plant, const Eigen::MatrixXd& K, bool gr
   }
   if (gradient) {
     const Eigen::MatrixXd Q = Ccl.transpose() * WzC;
-    const Eigen::MatrixXd L = linalg::solve_lyapunov(Acl, Q, linalg::LyapunovForm::observability).X;
+    const Eigen::MatrixXd L = solve_lyapunov(Acl, Q, LyapunovForm::observability).X;
     e.dJ_dK =
         2.0 * (plant.B.transpose() * L + plant.Dz.transpose() * WzC) * e.P * plant.C.transpose();
   }
   return e;
 }
 
-}  // namespace ase::control
+}  // namespace ase
 
-namespace ase::control {
+namespace ase {
 
 RmsEvaluation evaluate_rms_limits(const H2Plant& plant, const Eigen::MatrixXd& K,
                                   const Eigen::MatrixXd& P, bool gradient) {
@@ -119,7 +119,7 @@ RmsEvaluation evaluate_rms_limits(const H2Plant& plant, const Eigen::MatrixXd& K
     if (gradient) {
       const Eigen::MatrixXd Q = c.transpose() * c;
       const Eigen::MatrixXd L =
-          linalg::solve_lyapunov(Acl, Q, linalg::LyapunovForm::observability).X;
+          solve_lyapunov(Acl, Q, LyapunovForm::observability).X;
       e.dg_dK.push_back(2.0 * (plant.B.transpose() * L + plant.Dr.row(i).transpose() * c) * P *
                         plant.C.transpose() / (lim * lim));
     }
@@ -127,4 +127,4 @@ RmsEvaluation evaluate_rms_limits(const H2Plant& plant, const Eigen::MatrixXd& K
   return e;
 }
 
-}  // namespace ase::control
+}  // namespace ase

@@ -20,7 +20,7 @@
 #include <string>
 #include <vector>
 
-namespace ase::control {
+namespace ase {
 
 /// One plant (flight condition) of an H2 tuning problem. Sizes: A nx x nx, B nx x nu,
 /// C ny x nx, G nx x nw, W nw x nw (symmetric >= 0), Cz nz x nx, Dz nz x nu, Wz nz x nz
@@ -70,4 +70,4 @@ struct RmsEvaluation {
 RmsEvaluation evaluate_rms_limits(const H2Plant& plant, const Eigen::MatrixXd& K,
                                   const Eigen::MatrixXd& P, bool gradient = true);
 
-}  // namespace ase::control
+}  // namespace ase

@@ -4,7 +4,7 @@
 
 #include <string>
 
-namespace ase::control {
+namespace ase {
 
 StructuredGain StructuredGain::full(const Eigen::MatrixXd& K0) {
   StructuredGain g;
@@ -69,4 +69,4 @@ Eigen::MatrixXd StructuredGain::gain(const Eigen::VectorXd& p) const {
   return K;
 }
 
-}  // namespace ase::control
+}  // namespace ase

@@ -7,7 +7,7 @@
 #include <Eigen/Dense>
 #include <limits>
 
-namespace ase::control {
+namespace ase {
 
 struct StructuredGain {
   /// Values of every entry; the fixed entries keep these values (nu x ny).
@@ -34,4 +34,4 @@ struct StructuredGain {
   void check() const;
 };
 
-}  // namespace ase::control
+}  // namespace ase

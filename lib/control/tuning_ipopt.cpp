@@ -6,7 +6,7 @@
 
 #include <cmath>
 
-namespace ase::control::detail {
+namespace ase::detail {
 
 namespace {
 
@@ -155,4 +155,4 @@ void run_ipopt(const TuningProblem& pb, const SolverOptions& o, double scale, Tr
   t.solver_infeasible = s == Ipopt::Infeasible_Problem_Detected;
 }
 
-}  // namespace ase::control::detail
+}  // namespace ase::detail

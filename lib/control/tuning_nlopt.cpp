@@ -7,7 +7,7 @@
 #include <cmath>
 #include <random>
 
-namespace ase::control::detail {
+namespace ase::detail {
 
 namespace {
 
@@ -134,4 +134,4 @@ void run_nlopt(const TuningProblem& pb, const SolverOptions& o, double scale, Tr
                     last;
 }
 
-}  // namespace ase::control::detail
+}  // namespace ase::detail

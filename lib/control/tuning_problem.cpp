@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace ase::control {
+namespace ase {
 
 void TuningProblem::check() const {
   if (plants.empty()) throw InputError("tuning problem: no plants");
@@ -114,4 +114,4 @@ TuningEvaluation evaluate(const TuningProblem& problem, const Eigen::VectorXd& p
   return e;
 }
 
-}  // namespace ase::control
+}  // namespace ase

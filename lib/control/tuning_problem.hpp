@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-namespace ase::control {
+namespace ase {
 
 enum class Aggregate {
   sum,         ///< J = sum_i w_i J_i
@@ -60,4 +60,4 @@ struct TuningEvaluation {
 TuningEvaluation evaluate(const TuningProblem& problem, const Eigen::VectorXd& p,
                           bool gradients = true, double scale = 1.0);
 
-}  // namespace ase::control
+}  // namespace ase

@@ -7,7 +7,7 @@
 #include <cmath>
 #include <sstream>
 
-namespace ase::control {
+namespace ase {
 
 namespace detail {
 
@@ -109,7 +109,7 @@ TuningResult solve(const TuningProblem& problem, const SolverOptions& options) {
 
 Eigen::MatrixXd lqr_gain(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
                          const Eigen::MatrixXd& Q, const Eigen::MatrixXd& R) {
-  const auto l = linalg::lqr(A, B, Q, R);
+  const auto l = lqr(A, B, Q, R);
   if (!l.riccati.ok())
     throw NumericalError("LQR design failed: SB02MD " + std::string(to_string(l.riccati.status)));
   return -l.K;  // asekit's feedback convention is u = +K y
@@ -128,7 +128,7 @@ Realization lqg_controller(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
                          " for " + std::to_string(A.rows()) + " states");
   const Eigen::MatrixXd RnInv = Rn.inverse();
   // Filter Riccati equation = the control one for (A^T, C^T).
-  const auto f = linalg::solve_care(A.transpose(), C.transpose() * RnInv * C, Qn);
+  const auto f = solve_care(A.transpose(), C.transpose() * RnInv * C, Qn);
   if (!f.ok())
     throw NumericalError("LQG Kalman filter: SB02MD " + std::string(to_string(f.status)));
   const Eigen::MatrixXd L = f.X * C.transpose() * RnInv;
@@ -140,4 +140,4 @@ Realization lqg_controller(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
   return r;
 }
 
-}  // namespace ase::control
+}  // namespace ase

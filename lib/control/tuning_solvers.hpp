@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-namespace ase::control {
+namespace ase {
 
 enum class SolverKind { ipopt, cobyla, bobyqa, multistart };
 
@@ -88,4 +88,4 @@ Realization lqg_controller(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
                            const Eigen::MatrixXd& R, const Eigen::MatrixXd& Qn,
                            const Eigen::MatrixXd& Rn);
 
-}  // namespace ase::control
+}  // namespace ase

@@ -4,7 +4,7 @@
 
 #include "asekit/control/tuning_solvers.hpp"
 
-namespace ase::control::detail {
+namespace ase::detail {
 
 /// Counts evaluations, keeps the best point (feasible first, then least infeasible) and the
 /// convergence history.
@@ -27,4 +27,4 @@ struct Tracker {
 void run_ipopt(const TuningProblem& pb, const SolverOptions& o, double scale, Tracker& t);
 void run_nlopt(const TuningProblem& pb, const SolverOptions& o, double scale, Tracker& t);
 
-}  // namespace ase::control::detail
+}  // namespace ase::detail

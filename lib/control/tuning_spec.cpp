@@ -13,7 +13,7 @@
 #include "asekit/io/model_file.hpp"
 #include "asekit/io/number_format.hpp"
 
-namespace ase::control {
+namespace ase {
 
 namespace {
 
@@ -253,7 +253,7 @@ TuningSpec read_tuning_spec(const std::filesystem::path& path) {
     gs.input = g["input"].text_or(gs.input);
     if (g["spectrum"].exists()) {
       try {
-        gs.turbulence.kind = gust::spectrum_from_string(g["spectrum"].text());
+        gs.turbulence.kind = spectrum_from_string(g["spectrum"].text());
       } catch (const InputError& x) {
         g["spectrum"].fail(x.what());
       }
@@ -765,4 +765,4 @@ void write_lqg_element(std::ostream& out, const StateSpace& ss, const std::strin
   out << "}\nstatus: ok\n";
 }
 
-}  // namespace ase::control
+}  // namespace ase

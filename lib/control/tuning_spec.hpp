@@ -34,7 +34,7 @@
 #include "asekit/core/state_space.hpp"
 #include "asekit/io/document.hpp"
 
-namespace ase::control {
+namespace ase {
 
 /// `name: value` of a mapping (a signal weight, an RMS limit, an operating-point parameter).
 struct NamedValue {
@@ -152,4 +152,4 @@ void write_lqg_element(std::ostream& out, const StateSpace& plant, const std::st
 /// A YAML double-quoted scalar of `text` (`"a\"b"`), for names in written YAML.
 std::string yaml_quote(const std::string& text);
 
-}  // namespace ase::control
+}  // namespace ase

@@ -18,7 +18,7 @@
 #include "asekit/core/limits.hpp"
 #include "asekit/io/detail/mat_support.hpp"
 
-namespace ase::mat_detail {
+namespace ase::detail {
 
 namespace {
 
@@ -279,4 +279,4 @@ void check_mat_structure(const std::string& path) {
   Checker(path, std::move(bytes), file_little != host_little).run();
 }
 
-}  // namespace ase::mat_detail
+}  // namespace ase::detail

@@ -12,7 +12,7 @@
 namespace ase {
 
 namespace fs = std::filesystem;
-using namespace mat_detail;
+using namespace detail;
 
 namespace {
 

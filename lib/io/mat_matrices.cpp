@@ -21,28 +21,28 @@ void write_mat_matrices(const std::filesystem::path& path,
       throw InputError(path.string() + ": variable '" + name + "' has a non-finite entry");
   }
   write_atomically(path, [&](const std::filesystem::path& tmp) {
-    mat_detail::silence_matio();
+    detail::silence_matio();
     mat_t* mat = Mat_CreateVer(tmp.string().c_str(), nullptr, MAT_FT_MAT5);
     if (!mat)
-      throw InputError(path.string() + ": cannot create .mat file (" + mat_detail::matio_message() +
+      throw InputError(path.string() + ": cannot create .mat file (" + detail::matio_message() +
                        ")");
     try {
       for (const auto& [name, m] : variables) {
         size_t dims[2] = {static_cast<size_t>(m.rows()), static_cast<size_t>(m.cols())};
-        mat_detail::Var v(Mat_VarCreate(name.c_str(), MAT_C_DOUBLE, MAT_T_DOUBLE, 2, dims,
+        detail::Var v(Mat_VarCreate(name.c_str(), MAT_C_DOUBLE, MAT_T_DOUBLE, 2, dims,
                                         m.size() ? const_cast<double*>(m.data()) : nullptr, 0));
         if (!v || Mat_VarWrite(mat, v.get(), MAT_COMPRESSION_NONE) != 0)
           throw InputError(path.string() + ": cannot write variable '" + name + "' (" +
-                           mat_detail::matio_message() + ")");
+                           detail::matio_message() + ")");
       }
     } catch (...) {
       Mat_Close(mat);
       throw;
     }
     if (Mat_Close(mat) != 0)
-      throw InputError(path.string() + ": cannot finish writing (" + mat_detail::matio_message() +
+      throw InputError(path.string() + ": cannot finish writing (" + detail::matio_message() +
                        ")");
-    mat_detail::verify_written_mat(tmp.string(), path.string(), variables.size());
+    detail::verify_written_mat(tmp.string(), path.string(), variables.size());
   });
 }
 

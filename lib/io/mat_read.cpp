@@ -14,7 +14,7 @@ namespace ase {
 
 namespace fs = std::filesystem;
 using detail::append_utf8;
-using namespace mat_detail;
+using namespace detail;
 
 // ------------------------------------------------------------------------------------------
 // Reading

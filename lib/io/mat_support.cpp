@@ -4,7 +4,7 @@
 
 #include "asekit/core/error.hpp"
 
-namespace ase::mat_detail {
+namespace ase::detail {
 
 // matio reports problems through a log function that prints by default; the library never
 // prints, so the last message is kept for the exception text instead.
@@ -75,4 +75,4 @@ std::u16string utf8_to_utf16(const std::string& s) {
   return out;
 }
 
-}  // namespace ase::mat_detail
+}  // namespace ase::detail

@@ -16,7 +16,7 @@
 #include "asekit/io/study_keys.hpp"
 #include "asekit/kinds/model_kinds.hpp"
 
-namespace ase::gust {
+namespace ase {
 namespace {
 
 /// NaN is a missing value; an infinity (a white rate) is the text "inf".
@@ -360,7 +360,7 @@ ResultDocument run_gust_study_file(const std::filesystem::path& file, GustRunSpe
                               turbulence_velocity(v, plant_v[ip], label, notes)}});
         }
   }
-  const auto outcomes = gust::run_gust_study(gust_plants, cases, s.options, threads, progress);
+  const auto outcomes = run_gust_study(gust_plants, cases, s.options, threads, progress);
   std::vector<TableColumn> cols{{"case", ""},       {"plant", ""},         {"at", ""},
                                 {"spectrum", ""},   {"scale_length", "m"}, {"sigma", "m/s"},
                                 {"velocity", "m/s"}};
@@ -407,4 +407,4 @@ ResultDocument run_gust_study_file(const std::filesystem::path& file, GustRunSpe
   return doc;
 }
 
-}  // namespace ase::gust
+}  // namespace ase

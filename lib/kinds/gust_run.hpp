@@ -33,7 +33,7 @@
 #include "asekit/analysis/gust_rms.hpp"
 #include "asekit/core/result_table.hpp"
 
-namespace ase::gust {
+namespace ase {
 
 struct GustRunSpec {
   std::string plant;  ///< state-space file, or model file of a re-linearizable kind
@@ -81,4 +81,4 @@ ResultDocument run_gust_study_file(const std::filesystem::path& study, GustRunSp
                                    int threads = 0,
                                    const std::function<void(int, int)>& progress = {});
 
-}  // namespace ase::gust
+}  // namespace ase

@@ -4,7 +4,7 @@
 
 #include <mutex>
 
-namespace ase::linalg {
+namespace ase {
 namespace {
 
 using SetThreads = void (*)(int);
@@ -55,4 +55,4 @@ int blas_thread_count() {
   return c.get ? c.get() : 0;
 }
 
-}  // namespace ase::linalg
+}  // namespace ase

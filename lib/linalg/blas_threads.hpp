@@ -13,7 +13,7 @@
 /// BLIS, MKL through the Debian alternatives) works unchanged: the guard then does nothing and
 /// the user controls threading through that library's environment variables.
 
-namespace ase::linalg {
+namespace ase {
 
 /// While at least one guard exists, BLAS runs single-threaded; the thread count found before the
 /// first guard is restored when the last one ends. Guards may nest and may be created on any
@@ -29,4 +29,4 @@ class SingleThreadedBlas {
 /// Threads the loaded BLAS will use, or 0 when the library does not say (not OpenBLAS).
 int blas_thread_count();
 
-}  // namespace ase::linalg
+}  // namespace ase

@@ -18,7 +18,7 @@ extern "C" void ab13dd_(const char* dico, const char* jobe, const char* equil, c
                         std::complex<double>* cwork, const int* lcwork, int* info, std::size_t,
                         std::size_t, std::size_t, std::size_t);
 
-namespace ase::slicot {
+namespace ase {
 
 LinfNorm linf_norm(const Matrix& A, const Matrix& B, const Matrix& C, const Matrix& D,
                    double tol) {
@@ -65,4 +65,4 @@ LinfNorm linf_norm(const Matrix& A, const Matrix& B, const Matrix& C, const Matr
   return r;
 }
 
-}  // namespace ase::slicot
+}  // namespace ase

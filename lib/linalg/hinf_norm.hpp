@@ -8,7 +8,7 @@
 #include "asekit/core/state_space.hpp"
 #include "asekit/linalg/slicot_status.hpp"
 
-namespace ase::slicot {
+namespace ase {
 
 /// Peak gain and where it occurs.
 struct LinfNorm {
@@ -22,4 +22,4 @@ struct LinfNorm {
 LinfNorm linf_norm(const Matrix& A, const Matrix& B, const Matrix& C, const Matrix& D,
                    double tol = 1e-10);
 
-}  // namespace ase::slicot
+}  // namespace ase

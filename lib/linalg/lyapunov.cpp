@@ -29,7 +29,7 @@ void dgemm_(const char* transa, const char* transb, const int* m, const int* n, 
             const double* beta, double* c, const int* ldc, std::size_t, std::size_t);
 }
 
-namespace ase::linalg {
+namespace ase {
 
 namespace {
 // X / scale, symmetrized in place (SLICOT returns scale * X; no n^2 temporaries).
@@ -201,4 +201,4 @@ OutputCovarianceResult output_covariance(const Eigen::MatrixXd& A, const Eigen::
   return r;
 }
 
-}  // namespace ase::linalg
+}  // namespace ase

@@ -5,7 +5,7 @@
 #include <Eigen/Dense>
 #include <string>
 
-namespace ase::linalg {
+namespace ase {
 
 /// Which of the two transposed forms of the equation is solved.
 enum class LyapunovForm {
@@ -88,4 +88,4 @@ struct OutputCovarianceResult {
 OutputCovarianceResult output_covariance(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
                                          const Eigen::MatrixXd& C);
 
-}  // namespace ase::linalg
+}  // namespace ase

@@ -54,7 +54,7 @@ void parallel_for(std::size_t count, int threads, const Job& job) {
       }
     }
   };
-  std::optional<linalg::SingleThreadedBlas> one_blas_thread;
+  std::optional<SingleThreadedBlas> one_blas_thread;
   if (used > 1) one_blas_thread.emplace();
   std::vector<std::thread> pool;
   pool.reserve(static_cast<std::size_t>(used - 1));

@@ -18,7 +18,7 @@ void sb02md_(const char* dico, const char* hinv, const char* uplo, const char* s
              std::size_t, std::size_t);
 }
 
-namespace ase::linalg {
+namespace ase {
 namespace {
 
 void require_square(const Eigen::MatrixXd& m, Eigen::Index n, const char* name) {
@@ -132,4 +132,4 @@ LqrResult lqr(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::M
   return out;
 }
 
-}  // namespace ase::linalg
+}  // namespace ase

@@ -6,7 +6,7 @@
 #include <Eigen/Dense>
 #include <string_view>
 
-namespace ase::linalg {
+namespace ase {
 
 /// Outcome of a Riccati solve (maps SB02MD's INFO).
 enum class RiccatiStatus {
@@ -54,4 +54,4 @@ struct LqrResult {
 LqrResult lqr(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::MatrixXd& Q,
               const Eigen::MatrixXd& R);
 
-}  // namespace ase::linalg
+}  // namespace ase

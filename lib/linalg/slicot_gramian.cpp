@@ -17,7 +17,7 @@ void tb01id_(const char* job, const int* n, const int* m, const int* p, double* 
              int* info, std::size_t);
 }
 
-namespace ase::slicot {
+namespace ase {
 
 namespace {
 
@@ -105,4 +105,4 @@ Vector tb01id_scale(Matrix& A, Matrix& B, Matrix& C) {
   return scale;
 }
 
-}  // namespace ase::slicot
+}  // namespace ase

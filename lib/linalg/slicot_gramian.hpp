@@ -16,7 +16,7 @@
 #include "asekit/core/state_space.hpp"
 #include "asekit/linalg/slicot_status.hpp"
 
-namespace ase::slicot {
+namespace ase {
 
 /// Factors of both Gramians and the SB03OU status of the first solve that failed.
 struct GramianFactors {
@@ -35,4 +35,4 @@ GramianFactors gramian_factors_schur(const Matrix& A, const Matrix& B, const Mat
 /// [A B; C 0]: A <- D^-1 A D, B <- D^-1 B, C <- C D (in place). Returns diag(D).
 Vector tb01id_scale(Matrix& A, Matrix& B, Matrix& C);
 
-}  // namespace ase::slicot
+}  // namespace ase

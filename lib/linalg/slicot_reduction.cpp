@@ -37,7 +37,7 @@ void tb01kd_(const char* dico, const char* stdom, const char* joba, const int* n
              std::size_t, std::size_t);
 }
 
-namespace ase::slicot {
+namespace ase {
 
 namespace {
 
@@ -236,4 +236,4 @@ SpectralSplit tb01kd_unstable_first(const Matrix& A, const Matrix& B, const Matr
   return s;
 }
 
-}  // namespace ase::slicot
+}  // namespace ase

@@ -18,7 +18,7 @@
 #include "asekit/core/state_space.hpp"
 #include "asekit/linalg/slicot_status.hpp"
 
-namespace ase::slicot {
+namespace ase {
 
 /// JOB of AB09xD: square-root balancing ('B': the reduced model is balanced) or the
 /// balancing-free square-root variant ('N': better conditioned projection, model not balanced).
@@ -70,4 +70,4 @@ struct SpectralSplit {
 SpectralSplit tb01kd_unstable_first(const Matrix& A, const Matrix& B, const Matrix& C,
                                     double alpha);
 
-}  // namespace ase::slicot
+}  // namespace ase

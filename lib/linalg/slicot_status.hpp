@@ -4,7 +4,7 @@
 
 #include <string>
 
-namespace ase::slicot {
+namespace ase {
 
 /// Status of a SLICOT routine. `info` < 0 means an illegal argument (a bug in the wrapper,
 /// never the user's fault); `info` > 0 a numerical failure that `message` explains in words
@@ -17,4 +17,4 @@ struct Status {
   bool ok() const { return info == 0; }
 };
 
-}  // namespace ase::slicot
+}  // namespace ase

@@ -108,7 +108,7 @@ std::vector<ComplexMatrix> dlm_generalized_forces(const DlmModel& model,
     return q;
   }
   // Small influence matrices: the pairs in parallel, one thread and one BLAS thread each.
-  const linalg::SingleThreadedBlas single_blas;
+  const SingleThreadedBlas single_blas;
   DlmOptions serial = options;
   serial.threads = 1;
   std::atomic<int> next{0};

@@ -47,7 +47,7 @@ using DlmProgress = std::function<void(int done, int total)>;
 
 /// [Q_hh Q_hc Q_hg] (modes x (modes + controls + gusts)) at each pair, in the pairs' order.
 /// Small models (up to 1000 boxes) run the pairs on all cores, each with one BLAS thread
-/// (linalg::SingleThreadedBlas); larger ones run the pairs in turn, the influence matrix rows
+/// (SingleThreadedBlas); larger ones run the pairs in turn, the influence matrix rows
 /// on all cores and the LU in LAPACK (with its own threads).
 /// @throws InputError for a model without motions or reference chord, sizes that do not match,
 ///   Mach >= 1 or k < 0 (normalwash_matrix); NumericalError for a singular influence matrix.

@@ -56,14 +56,14 @@ void check_options(const StateSpace& sys, const BalancedOptions& o) {
 /// SLICOT AB09MD / AB09AX (the unit tests compare the two), restructured for speed: the
 /// controllability factor from the untransposed SB03OU solve, R S by DTRMM, the SVD by
 /// divide and conquer (docs/reduce.md, "Benchmark").
-slicot::Ab09Result truncate(const StateSpace& sys, const Matrix& Bw, const BalancedOptions& o,
+Ab09Result truncate(const StateSpace& sys, const Matrix& Bw, const BalancedOptions& o,
                             double alpha) {
   Matrix A = sys.A(), B = Bw, C = sys.C();
-  if (o.equilibrate) slicot::tb01id_scale(A, B, C);
-  const auto split = slicot::tb01kd_unstable_first(A, B, C, alpha);
+  if (o.equilibrate) tb01id_scale(A, B, C);
+  const auto split = tb01kd_unstable_first(A, B, C, alpha);
   if (!split.status.ok()) throw NumericalError("model reduction: " + split.status.message);
   const int n = sys.num_states(), nu = split.num_unstable, ns = n - nu;
-  slicot::Ab09Result r;
+  Ab09Result r;
   r.num_unstable = nu;
   if (o.order && *o.order < nu) {
     r.order = *o.order;
@@ -72,7 +72,7 @@ slicot::Ab09Result truncate(const StateSpace& sys, const Matrix& Bw, const Balan
   }
   const Matrix As = split.A.bottomRightCorner(ns, ns), Bs = split.B.bottomRows(ns),
                Cs = split.C.rightCols(ns);
-  auto g = slicot::gramian_factors_schur(As, Bs, Cs);
+  auto g = gramian_factors_schur(As, Bs, Cs);
   if (!g.status.ok()) throw NumericalError("model reduction: " + g.status.message);
   if (o.band_rad_s) band_limited_factors(As, (*o.band_rad_s)[0], (*o.band_rad_s)[1], g.S, g.R);
   OrderSelection select;
@@ -111,17 +111,17 @@ ReductionResult balanced_reduce(const StateSpace& sys, const BalancedOptions& o)
 
   const double alpha = o.alpha.value_or(default_alpha(sys.A()));
   const bool spa = o.method == BalancedMethod::singular_perturbation;
-  slicot::Ab09Result r;
+  Ab09Result r;
   int requested = o.order.value_or(0);
   if (spa) {
-    slicot::Ab09Request req;
+    Ab09Request req;
     req.balancing = o.balancing;
     req.equilibrate = o.equilibrate;
     req.fixed_order = o.order.has_value();
     req.order = requested;
     req.tol1 = o.tolerance.value_or(0.0);
     req.alpha = alpha;
-    r = slicot::ab09nd(sys.A(), Bw, sys.C(), Dw, req);
+    r = ab09nd(sys.A(), Bw, sys.C(), Dw, req);
     if (!r.status.ok()) throw NumericalError("model reduction: " + r.status.message);
   } else {
     r = truncate(sys, Bw, o, alpha);

@@ -35,7 +35,7 @@ struct BalancedOptions {
   BalancedMethod method = BalancedMethod::truncation;
   /// square_root: reduced model balanced (Tombs-Postlethwaite); balancing_free (default): the
   /// Varga variant, better conditioned, same transfer function.
-  slicot::Balancing balancing = slicot::Balancing::balancing_free;
+  Balancing balancing = Balancing::balancing_free;
   /// Total reduced order r (unstable part included). Must not exceed the minimal order.
   std::optional<int> order;
   /// Keep the stable-part states whose Hankel singular value exceeds this (> 0).

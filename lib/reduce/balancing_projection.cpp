@@ -150,7 +150,7 @@ Matrix orthonormal_columns(const Matrix& X) {
 
 BalancingProjection balancing_projection(const Matrix& S, const Matrix& R,
                                          const OrderSelection& select,
-                                         slicot::Balancing balancing) {
+                                         Balancing balancing) {
   const int n = static_cast<int>(S.rows());
   if (S.cols() != n || R.rows() != n || R.cols() != n)
     throw DimensionError("balancing_projection: S is " + std::to_string(S.rows()) + "x" +
@@ -188,7 +188,7 @@ BalancingProjection balancing_projection(const Matrix& S, const Matrix& R,
   const int r = p.order;
   if (r < 0 || r > p.minimal_order) return p;  // the caller reports the order error
   const Matrix V1 = svd.VT.topRows(r).transpose(), U1 = svd.U.leftCols(r);
-  if (balancing == slicot::Balancing::square_root) {
+  if (balancing == Balancing::square_root) {
     const Vector w = p.hsv.head(r).cwiseSqrt().cwiseInverse();
     p.Tr = S * V1 * w.asDiagonal();
     p.Tl = w.asDiagonal() * (U1.transpose() * R.triangularView<Eigen::Upper>());

@@ -40,6 +40,6 @@ struct BalancingProjection {
 /// caller decides whether that is an error); the tolerance selection never exceeds it.
 /// @throws DimensionError when the sizes do not fit; NumericalError when the SVD fails.
 BalancingProjection balancing_projection(const Matrix& S, const Matrix& R,
-                                         const OrderSelection& select, slicot::Balancing balancing);
+                                         const OrderSelection& select, Balancing balancing);
 
 }  // namespace ase

@@ -110,7 +110,7 @@ CommonBasisResult common_basis_reduce(const std::vector<StateSpace>& plants,
   for (Eigen::Index i = 0; i < N; ++i) {
     const StateSpace& p = plants[static_cast<std::size_t>(i)];
     const double alpha = o.alpha.value_or(default_alpha(p.A()));
-    const auto split = slicot::tb01kd_unstable_first(p.A(), inputs_of(p), p.C(), alpha);
+    const auto split = tb01kd_unstable_first(p.A(), inputs_of(p), p.C(), alpha);
     if (!split.status.ok())
       throw NumericalError("common-basis reduction, " + plant_name(static_cast<std::size_t>(i)) +
                            ": " + split.status.message);
@@ -120,7 +120,7 @@ CommonBasisResult common_basis_reduce(const std::vector<StateSpace>& plants,
                        " poles with Re(lambda) >= alpha = " + number(alpha) +
                        "; a common basis needs stable plants (reduce an unstable plant on its "
                        "own: balanced truncation keeps its unstable part exactly)");
-    const auto g = slicot::gramian_factors_schur(split.A, split.B, split.C);
+    const auto g = gramian_factors_schur(split.A, split.B, split.C);
     if (!g.status.ok())
       throw NumericalError("common-basis reduction, " + plant_name(static_cast<std::size_t>(i)) +
                            ": " + g.status.message);

@@ -35,7 +35,7 @@ namespace ase {
 
 /// Choices of common_basis_reduce(). Give exactly one of `order` and `tolerance`.
 struct CommonBasisOptions {
-  slicot::Balancing balancing = slicot::Balancing::balancing_free;
+  Balancing balancing = Balancing::balancing_free;
   std::optional<int> order;         ///< reduced order r (same for every plant)
   std::optional<double> tolerance;  ///< keep common Hankel singular values > tolerance (> 0)
   /// Stability boundary, 1/s, <= 0: every plant must have all poles with Re(lambda) < alpha.

@@ -35,7 +35,7 @@ ReductionError difference_norm(const Matrix& A1, const Matrix& B1, const Matrix&
   B << B1, B2;
   Matrix C(C1.rows(), n1 + n2);
   C << C1, -C2;
-  const auto r = slicot::linf_norm(A, B, C, D1 - D2);
+  const auto r = linf_norm(A, B, C, D1 - D2);
   return {r.norm, r.peak_frequency, r.status.ok(), r.status.message};
 }
 
@@ -56,12 +56,12 @@ ReductionError reduction_error(const StateSpace& full, const ReductionResult& re
   require_same_signals(full, r);
   if (red.error_model) {
     const StateSpace& e = *red.error_model;
-    const auto n = slicot::linf_norm(e.A(), inputs_of(e), e.C(), feedthrough_of(e));
+    const auto n = linf_norm(e.A(), inputs_of(e), e.C(), feedthrough_of(e));
     return {n.norm, n.peak_frequency, n.status.ok(), n.status.message};
   }
   if (red.method == "balanced" || red.method == "balanced-band" || red.method == "spa") {
     const auto split =
-        slicot::tb01kd_unstable_first(full.A(), inputs_of(full), full.C(), red.alpha);
+        tb01kd_unstable_first(full.A(), inputs_of(full), full.C(), red.alpha);
     if (!split.status.ok()) return {0.0, 0.0, false, split.status.message};
     const int nu = split.num_unstable, ns = full.num_states() - nu;
     const int ru = red.num_unstable, rs = r.num_states() - ru;

@@ -24,9 +24,9 @@ void say(const Request& q, const std::string& text) {
   if (q.progress) q.progress(text);
 }
 
-slicot::Balancing balancing(const Request& q) {
-  return q.variant == "square-root" ? slicot::Balancing::square_root
-                                    : slicot::Balancing::balancing_free;
+Balancing balancing(const Request& q) {
+  return q.variant == "square-root" ? Balancing::square_root
+                                    : Balancing::balancing_free;
 }
 
 ReductionResult reduce(const StateSpace& sys, const Request& q) {

@@ -12,7 +12,7 @@
 namespace ase {
 namespace {
 
-bool all_zero(const structure::PropertyTable& t) {
+bool all_zero(const PropertyTable& t) {
   return std::all_of(t.value.begin(), t.value.end(), [](double v) { return v == 0.0; });
 }
 
@@ -32,8 +32,8 @@ std::shared_ptr<const ElasticBlade> build_elastic_blade(const ElasticBladeSpec& 
     throw InputError(who + ": flap_modes = " + std::to_string(spec.flap_modes) +
                      ", lag_modes = " + std::to_string(spec.lag_modes) +
                      ", expected counts >= 0 with at least one mode");
-  structure::BeamModel beam = *spec.beam;
-  if (beam.root == structure::Boundary::free)
+  BeamModel beam = *spec.beam;
+  if (beam.root == Boundary::free)
     throw InputError(who + ": root: free, expected clamped (hingeless) or pinned (articulated)");
   if (!beam.masses.empty())
     throw InputError(
@@ -50,15 +50,15 @@ std::shared_ptr<const ElasticBlade> build_elastic_blade(const ElasticBladeSpec& 
                      " m, expected the blade span radius - hinge_offset = " +
                      std::to_string(span_length) + " m");
   beam.rotation = {omega, hinge_offset, 0.0};
-  const structure::BeamMatrices bm = structure::assemble(beam);
+  const BeamMatrices bm = assemble(beam);
 
   // Modes: the lowest flap and the lowest lag modes of the rotating beam, one basis.
   auto pick = [&](const char* type, int count) -> Matrix {
     if (count == 0) return Matrix(bm.size(), 0);
-    structure::ModeSelection sel;
+    ModeSelection sel;
     sel.count = count;
     sel.types = {type};
-    const structure::ModalModel mm = structure::make_modal_model(bm, omega, sel);
+    const ModalModel mm = make_modal_model(bm, omega, sel);
     if (mm.num_modes() < count)
       throw InputError(who + ": " + std::to_string(mm.num_modes()) + " " + type + " modes found, " +
                        std::to_string(count) + " asked for (" + type + "_modes)");
@@ -77,7 +77,7 @@ std::shared_ptr<const ElasticBlade> build_elastic_blade(const ElasticBladeSpec& 
   for (int i = 1; i <= nl; ++i) eb->names.push_back("lag" + std::to_string(i));
   eb->rotor_speed = omega;
   eb->length = beam.length;
-  const structure::SteadyRotation st = bm.steady(omega);
+  const SteadyRotation st = bm.steady(omega);
   eb->M = Phi.transpose() * (st.M * Phi);
   eb->K = Phi.transpose() * (st.K * Phi);
   eb->M = 0.5 * (eb->M + eb->M.transpose()).eval();

@@ -38,7 +38,7 @@ namespace ase {
 
 /// Elastic-blade option of RotorParameters: the beam and how many modes of each kind.
 struct ElasticBladeSpec {
-  std::shared_ptr<const structure::BeamModel> beam;  ///< root at the hinge offset, length R - e
+  std::shared_ptr<const BeamModel> beam;  ///< root at the hinge offset, length R - e
   int flap_modes = 1;                                ///< lowest modes of type "flap" (>= 0)
   int lag_modes = 0;   ///< lowest modes of type "lag" (>= 0); at least one mode in all
   std::string source;  ///< beam file (for messages)

@@ -148,7 +148,7 @@ void read_elastic_blades(const Reader& r, RotorParameters& p) {
       fs::path(beam).is_absolute() ? fs::path(beam) : r.doc.path().parent_path() / beam;
   if (!fs::exists(file)) r.fail(ptr + "/beam", "file '" + file.string() + "' not found");
   auto spec = std::make_shared<ElasticBladeSpec>();
-  spec->beam = std::make_shared<const structure::BeamModel>(structure::read_beam_file(file).beam);
+  spec->beam = std::make_shared<const BeamModel>(read_beam_file(file).beam);
   spec->source = file.string();
   spec->flap_modes = r.integer(ptr + "/flap_modes", 1);
   spec->lag_modes = r.integer(ptr + "/lag_modes", 0);

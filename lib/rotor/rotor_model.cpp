@@ -292,7 +292,7 @@ void RotorModel::evaluate_all(double t, const VectorT<T>& q, const VectorT<T>& q
   const int is = ih + (p_.hub ? 2 : 0), ip = is + (p_.shaft_tilt ? 2 : 0), ie = ip + 1;
   const bool tilt = p_.shaft_tilt, spd = p_.rotor_speed_dof, support = tilt || spd;
   auto dof = [&zero](const VectorT<T>& v, bool on, int i) { return on ? T(v(i)) : zero; };
-  const auto body = rotor_detail::body_motion<T>(
+  const auto body = detail::body_motion<T>(
       dof(q, tilt, is), dof(qd, tilt, is), dof(qdd, tilt, is), dof(q, tilt, is + 1),
       dof(qd, tilt, is + 1), dof(qdd, tilt, is + 1),
       Vec3<T>(dof(q, p_.hub, ih), dof(q, p_.hub, ih + 1), zero), Vec3<T>(xh_d, yh_d, zero),
@@ -308,7 +308,7 @@ void RotorModel::evaluate_all(double t, const VectorT<T>& q, const VectorT<T>& q
 
   // Wind-turbine mode: the air velocity at a section (rotor_model.hpp), in the rotating frame.
   const double chi = p_.yaw, V = p_.wind_speed, a_ind = p_.axial_induction;
-  auto turbine_air = [&](const Vec3<T>& pos, const rotor_detail::BladeFrame<T>& f,
+  auto turbine_air = [&](const Vec3<T>& pos, const detail::BladeFrame<T>& f,
                          const VectorT<T>& wv, const T& z0) {
     const T V_hub = z0 + V + wv(3);  // the wind_speed disturbance perturbs the hub-height speed
     T Vh = V_hub;
@@ -334,7 +334,7 @@ void RotorModel::evaluate_all(double t, const VectorT<T>& q, const VectorT<T>& q
 
   for (int b = 0; b < N; ++b) {
     const double psi = Om * t + 2.0 * pi * b / N;  // nominal azimuth (coverage report)
-    const auto frame = rotor_detail::blade_frame<T>(body, phi + psi, phi_d + Om, phi_dd);
+    const auto frame = detail::blade_frame<T>(body, phi + psi, phi_d + Om, phi_dd);
     const T cp = frame.cp, sp = frame.sp;
     const Vec3<T> air = frame.to_rotating(Vec3<T>(Vx, Vy, Vz));
     const T theta_b = u(0) + u(1) * cp + u(2) * sp +
@@ -462,7 +462,7 @@ void RotorModel::evaluate_all(double t, const VectorT<T>& q, const VectorT<T>& q
   }
   T shaft_torque = zero;
   if (support) {
-    const auto inertia = rotor_detail::support_inertia<T>(
+    const auto inertia = detail::support_inertia<T>(
         body, support_force, support_moment, p_.pivot_distance, p_.body_inertia_roll,
         p_.body_inertia_pitch, p_.hub_inertia, phi_d + Om, phi_dd, zero);
     if (tilt) {

@@ -8,7 +8,7 @@
 #include "asekit/core/error.hpp"
 #include "asekit/structure/detail/beam_evaluator.hpp"
 
-namespace ase::structure {
+namespace ase {
 namespace {
 
 using Vec3 = Eigen::Vector3d;
@@ -118,7 +118,7 @@ AssembledStructure assemble(const Assembly& a) {
     m.name = pb.name;
     m.root = Boundary::free;
     m.active = ActiveDofs{};
-    s.beams.push_back(structure::assemble(m));
+    s.beams.push_back(assemble(m));
     s.beam_axes.push_back(pb.axes);
     s.beam_origin.push_back(pb.origin);
     s.body_cg.push_back(Vec3::Zero());
@@ -287,4 +287,4 @@ std::vector<AssemblyMode> assembly_modes(const AssembledStructure& s, int count)
   return out;
 }
 
-}  // namespace ase::structure
+}  // namespace ase

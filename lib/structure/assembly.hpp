@@ -29,7 +29,7 @@
 #include "asekit/core/second_order_model.hpp"
 #include "asekit/structure/beam_assembly.hpp"
 
-namespace ase::structure {
+namespace ase {
 
 /// A rigid body. Its DOFs are the c.g. translation and the small rotation vector, global axes.
 /// Zero mass and inertia make a massless connector (a gearbox stage).
@@ -127,4 +127,4 @@ struct AssemblyMode {
 /// Cost O(r^3). Rigid-body modes come out with frequency ~0.
 std::vector<AssemblyMode> assembly_modes(const AssembledStructure& s, int count);
 
-}  // namespace ase::structure
+}  // namespace ase

@@ -11,7 +11,7 @@
 #include "asekit/structure/detail/beam_evaluator.hpp"
 #include "asekit/linalg/gauss_legendre.hpp"
 
-namespace ase::structure {
+namespace ase {
 namespace {
 
 using Vec3 = Eigen::Vector3d;
@@ -366,7 +366,7 @@ SecondOrderModel BeamMatrices::at(double omega) const {
     s.dofs.push_back(sig);
   }
   if (rotating) s.op.set(op::rotor_speed, omega, "rad/s");
-  s.op.set_info("source", "ase::structure::assemble (" + name + ")");
+  s.op.set_info("source", "ase::assemble (" + name + ")");
   s.normalize();
   return s;
 }
@@ -404,4 +404,4 @@ Matrix BeamMatrices::fields_at(double x, const Matrix& q) const {
   return f;
 }
 
-}  // namespace ase::structure
+}  // namespace ase

@@ -35,7 +35,7 @@ namespace ase::detail {
 struct BeamEvaluator;
 }
 
-namespace ase::structure {
+namespace ase {
 
 using SparseMatrix = Eigen::SparseMatrix<double>;
 
@@ -89,4 +89,4 @@ struct BeamMatrices {
 /// Validates and assembles. Throws InputError (BeamModel::validate) on bad input.
 BeamMatrices assemble(const BeamModel& model);
 
-}  // namespace ase::structure
+}  // namespace ase

@@ -13,7 +13,7 @@
 #include "asekit/io/document.hpp"
 #include "asekit/io/number_format.hpp"
 
-namespace ase::structure {
+namespace ase {
 namespace fs = std::filesystem;
 
 namespace {
@@ -329,4 +329,4 @@ void read_rcas_properties(const fs::path& path, SectionTables& q, double& lref) 
   for (double& v : q.gj.value) v *= smod;
 }
 
-}  // namespace ase::structure
+}  // namespace ase

@@ -10,7 +10,7 @@
 #include "asekit/structure/beam_model.hpp"
 #include "asekit/structure/modal_model.hpp"
 
-namespace ase::structure {
+namespace ase {
 
 /// A beam model file with the analysis defaults it may carry (`modes:` block).
 struct BeamFile {
@@ -32,4 +32,4 @@ BeamFile read_beam_file(const std::filesystem::path& path);
 /// the tension-centre and elastic-axis offsets. Unknown keys and a non-zero BKMYZ throw.
 void read_rcas_properties(const std::filesystem::path& path, SectionTables& props, double& lref);
 
-}  // namespace ase::structure
+}  // namespace ase

@@ -6,7 +6,7 @@
 
 #include "asekit/core/error.hpp"
 
-namespace ase::structure {
+namespace ase {
 
 const char* dof_kind_name(DofKind k) {
   static const char* names[] = {"u", "v", "w", "phi", "w'", "v'"};
@@ -167,4 +167,4 @@ std::vector<double> BeamModel::nodes() const {
   return x;
 }
 
-}  // namespace ase::structure
+}  // namespace ase

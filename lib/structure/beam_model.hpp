@@ -19,7 +19,7 @@
 #include <string>
 #include <vector>
 
-namespace ase::structure {
+namespace ase {
 
 /// A property along the span as (x/L, value) pairs, linearly interpolated; x/L is normalized
 /// by the beam's reference length. One pair means a uniform value. Evaluation outside the first
@@ -152,4 +152,4 @@ struct BeamModel {
   std::vector<double> nodes() const;
 };
 
-}  // namespace ase::structure
+}  // namespace ase

@@ -6,7 +6,7 @@
 #include "asekit/core/error.hpp"
 #include "asekit/io/matrix_market.hpp"
 
-namespace ase::structure {
+namespace ase {
 namespace {
 
 void check_symmetric(const SparseMatrix& A, const std::filesystem::path& file) {
@@ -48,4 +48,4 @@ ModalModel modal_model_from_matrix_market(const std::filesystem::path& mass,
   return mm;
 }
 
-}  // namespace ase::structure
+}  // namespace ase

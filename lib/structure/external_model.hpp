@@ -7,7 +7,7 @@
 
 #include "asekit/structure/modal_model.hpp"
 
-namespace ase::structure {
+namespace ase {
 
 /// Reads M and K (Matrix Market, general or symmetric), checks sizes and symmetry (relative
 /// 1e-10; the message names the file and the worst entry), and builds the modal model.
@@ -17,4 +17,4 @@ ModalModel modal_model_from_matrix_market(const std::filesystem::path& mass,
                                           const ModeSelection& select,
                                           const ModeOptions& options = {});
 
-}  // namespace ase::structure
+}  // namespace ase

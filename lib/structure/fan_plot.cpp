@@ -9,7 +9,7 @@
 #include "asekit/linalg/blas_threads.hpp"
 #include "asekit/linalg/parallel_for.hpp"
 
-namespace ase::structure {
+namespace ase {
 
 FanPlot fan_plot(const BeamMatrices& beam, const std::vector<double>& speeds,
                  const ModeOptions& options, int threads) {
@@ -19,7 +19,7 @@ FanPlot fan_plot(const BeamMatrices& beam, const std::vector<double>& speeds,
   ModeOptions o = options;
   const int branches = std::min(options.count, beam.size());
   o.count = std::min(2 * options.count + 4, beam.size());
-  std::vector<ModalResult> results(speeds.size());
+  std::vector<BeamModalResult> results(speeds.size());
   parallel_for(speeds.size(), threads,
                [&](std::size_t i) { results[i] = compute_modes(beam, speeds[i], o); });
   fp.branches = branches;
@@ -44,7 +44,7 @@ FanPlot fan_plot(const BeamMatrices& beam, const std::vector<double>& speeds,
           open.push_back(b);
           open_shapes.push_back(prev[static_cast<std::size_t>(b)]);
         }
-      for (const Mode& md : modes) shapes.push_back(md.shape);
+      for (const BeamMode& md : modes) shapes.push_back(md.shape);
       const Matrix macs = mac_matrix(open_shapes, shapes);
       const TrackAssignment a = assign_tracks(macs, 0.5);
       for (std::size_t k = 0; k < open.size(); ++k) {
@@ -67,7 +67,7 @@ FanPlot fan_plot(const BeamMatrices& beam, const std::vector<double>& speeds,
         ended[static_cast<std::size_t>(b)] = true;
         continue;
       }
-      const Mode& md = modes[static_cast<std::size_t>(m)];
+      const BeamMode& md = modes[static_cast<std::size_t>(m)];
       prev[static_cast<std::size_t>(b)] = md.shape;
       fp.points.push_back({speeds[s], b + 1, md.frequency, md.damping, md.type,
                            score[static_cast<std::size_t>(b)]});
@@ -82,4 +82,4 @@ FanPlot fan_plot(const BeamMatrices& beam, const std::vector<double>& speeds,
   return fp;
 }
 
-}  // namespace ase::structure
+}  // namespace ase

@@ -9,7 +9,7 @@
 
 #include "asekit/structure/modal_analysis.hpp"
 
-namespace ase::structure {
+namespace ase {
 
 /// One branch at one speed.
 struct FanPoint {
@@ -36,4 +36,4 @@ struct FanPlot {
 FanPlot fan_plot(const BeamMatrices& beam, const std::vector<double>& speeds,
                  const ModeOptions& options, int threads = 0);
 
-}  // namespace ase::structure
+}  // namespace ase

@@ -12,7 +12,7 @@ extern "C" void dgeev_(const char* jobvl, const char* jobvr, const int* n, doubl
                        const int* lda, double* wr, double* wi, double* vl, const int* ldvl,
                        double* vr, const int* ldvr, double* work, const int* lwork, int* info);
 
-namespace ase::structure {
+namespace ase {
 namespace {
 
 int field_of(DofKind k) {
@@ -26,7 +26,7 @@ int field_of(DofKind k) {
 }
 
 // Kinetic-energy fractions per field from the field-diagonal blocks of M, and the type name.
-void classify(Mode& mode, const SparseMatrix& M, const std::vector<DofKind>& kinds,
+void classify(BeamMode& mode, const SparseMatrix& M, const std::vector<DofKind>& kinds,
               double threshold) {
   static const char* names[] = {"axial", "lag", "flap", "torsion"};
   if (kinds.empty()) {
@@ -51,7 +51,7 @@ void classify(Mode& mode, const SparseMatrix& M, const std::vector<DofKind>& kin
 }
 
 // Quadratic problem (lambda^2 M + lambda G + K) x = 0 in companion form, dense.
-std::vector<Mode> quadratic_modes(const Matrix& M, const Matrix& G, const Matrix& K) {
+std::vector<BeamMode> quadratic_modes(const Matrix& M, const Matrix& G, const Matrix& K) {
   const int n = static_cast<int>(M.rows()), n2 = 2 * n;
   const Eigen::LLT<Matrix> llt(M);
   if (llt.info() != Eigen::Success)
@@ -73,7 +73,7 @@ std::vector<Mode> quadratic_modes(const Matrix& M, const Matrix& G, const Matrix
   if (info != 0)
     throw NumericalError("quadratic eigenanalysis failed (LAPACK dgeev info " +
                          std::to_string(info) + ")");
-  std::vector<Mode> modes;
+  std::vector<BeamMode> modes;
   for (int j = 0; j < n2; ++j) {
     const std::complex<double> lam(wr(j), wi(j));
     ComplexVector x(n);
@@ -84,7 +84,7 @@ std::vector<Mode> quadratic_modes(const Matrix& M, const Matrix& G, const Matrix
     } else {
       continue;  // conjugate of the previous column
     }
-    Mode m;
+    BeamMode m;
     m.eigenvalue = lam;
     m.frequency = std::abs(lam);
     m.damping = damping_ratio(lam);
@@ -93,10 +93,10 @@ std::vector<Mode> quadratic_modes(const Matrix& M, const Matrix& G, const Matrix
     modes.push_back(std::move(m));
   }
   // A real pair +-a (static divergence of a conservative system) appears twice; keep +a.
-  std::vector<Mode> out;
+  std::vector<BeamMode> out;
   for (auto& m : modes) {
     if (m.eigenvalue.imag() == 0 && m.eigenvalue.real() < 0) {
-      const bool twin = std::any_of(modes.begin(), modes.end(), [&](const Mode& o) {
+      const bool twin = std::any_of(modes.begin(), modes.end(), [&](const BeamMode& o) {
         return o.eigenvalue.imag() == 0 &&
                std::abs(o.eigenvalue.real() + m.eigenvalue.real()) <=
                    1e-8 * std::abs(m.eigenvalue.real());
@@ -106,7 +106,7 @@ std::vector<Mode> quadratic_modes(const Matrix& M, const Matrix& G, const Matrix
     out.push_back(std::move(m));
   }
   std::sort(out.begin(), out.end(),
-            [](const Mode& a, const Mode& b) { return a.frequency < b.frequency; });
+            [](const BeamMode& a, const BeamMode& b) { return a.frequency < b.frequency; });
   return out;
 }
 
@@ -140,10 +140,10 @@ void align_clusters(SymmetricModes& s, const SparseMatrix& M, const std::vector<
   }
 }
 
-std::vector<Mode> from_symmetric(const SymmetricModes& s) {
-  std::vector<Mode> out;
+std::vector<BeamMode> from_symmetric(const SymmetricModes& s) {
+  std::vector<BeamMode> out;
   for (int i = 0; i < s.lambda.size(); ++i) {
-    Mode m;
+    BeamMode m;
     const double l = s.lambda(i);
     m.frequency = std::sqrt(std::abs(l));
     m.damping = l < 0 ? -1.0 : 0.0;
@@ -156,7 +156,7 @@ std::vector<Mode> from_symmetric(const SymmetricModes& s) {
 
 }  // namespace
 
-ModalResult compute_modes(const SparseMatrix& M, const SparseMatrix& G, const SparseMatrix& K,
+BeamModalResult compute_modes(const SparseMatrix& M, const SparseMatrix& G, const SparseMatrix& K,
                           const std::vector<DofKind>& kinds, const ModeOptions& o) {
   const int n = static_cast<int>(M.rows());
   if (M.cols() != n || K.rows() != n || K.cols() != n || (G.size() > 0 && (G.rows() != n || G.cols() != n)))
@@ -174,7 +174,7 @@ ModalResult compute_modes(const SparseMatrix& M, const SparseMatrix& G, const Sp
         if (it.value() != 0) has_g = true;
   const bool sparse = o.method == EigenMethod::sparse ||
                       (o.method == EigenMethod::automatic && n > o.sparse_threshold);
-  ModalResult r;
+  BeamModalResult r;
   const int count = std::min(o.count, n);
   if (!sparse) {
     r.method = "dense-lapack";
@@ -243,13 +243,13 @@ ModalResult compute_modes(const SparseMatrix& M, const SparseMatrix& G, const Sp
   return r;
 }
 
-ModalResult compute_modes(const BeamMatrices& b, double omega, const ModeOptions& o) {
+BeamModalResult compute_modes(const BeamMatrices& b, double omega, const ModeOptions& o) {
   const SteadyRotation st = b.steady(omega);
   std::vector<DofKind> kinds;
   for (const auto& d : b.dofs) kinds.push_back(d.kind);
-  ModalResult r = compute_modes(st.M, st.G, st.K, kinds, o);
+  BeamModalResult r = compute_modes(st.M, st.G, st.K, kinds, o);
   for (auto& w : r.warnings) w = "beam '" + b.name + "': " + w;
   return r;
 }
 
-}  // namespace ase::structure
+}  // namespace ase

@@ -17,7 +17,7 @@
 
 #include "asekit/structure/beam_assembly.hpp"
 
-namespace ase::structure {
+namespace ase {
 
 enum class EigenMethod { automatic, dense, sparse };
 
@@ -33,7 +33,7 @@ struct ModeOptions {
 };
 
 /// One mode. Frequencies in rad/s; eigenvalue lambda = -damping*frequency + i frequency sqrt(1-d^2).
-struct Mode {
+struct BeamMode {
   double frequency = 0;           ///< |lambda| (rad/s); undamped natural frequency
   double damping = 0;             ///< -Re(lambda)/|lambda|; -1 for a static divergence
   std::complex<double> eigenvalue;
@@ -43,8 +43,8 @@ struct Mode {
   ComplexVector shape;            ///< DOF vector (complex for gyroscopic modes)
 };
 
-struct ModalResult {
-  std::vector<Mode> modes;        ///< ascending frequency
+struct BeamModalResult {
+  std::vector<BeamMode> modes;        ///< ascending frequency
   std::string method;             ///< "dense-lapack", "sparse-lanczos-cholmod", "+quadratic"
   std::vector<std::string> warnings;  ///< e.g. rigid-body modes of a free model
 };
@@ -52,11 +52,11 @@ struct ModalResult {
 /// Modes of general matrices. `kinds` (one per DOF, may be empty) gives participation and
 /// type; G may be empty (no gyroscopic term). Throws NumericalError when the factorization or
 /// the iteration fails, InputError on bad sizes or count.
-ModalResult compute_modes(const SparseMatrix& M, const SparseMatrix& G, const SparseMatrix& K,
+BeamModalResult compute_modes(const SparseMatrix& M, const SparseMatrix& G, const SparseMatrix& K,
                           const std::vector<DofKind>& kinds, const ModeOptions& options);
 
 /// Modes of an assembled beam at rotor speed omega (rad/s). Adds a warning naming the beam
 /// when rigid-body (zero-frequency) modes appear.
-ModalResult compute_modes(const BeamMatrices& beam, double omega, const ModeOptions& options);
+BeamModalResult compute_modes(const BeamMatrices& beam, double omega, const ModeOptions& options);
 
-}  // namespace ase::structure
+}  // namespace ase

@@ -7,10 +7,10 @@
 
 #include "asekit/core/error.hpp"
 
-namespace ase::structure {
+namespace ase {
 namespace {
 
-std::vector<Mode> select_modes(const SparseMatrix& M, const SparseMatrix& K,
+std::vector<BeamMode> select_modes(const SparseMatrix& M, const SparseMatrix& K,
                                const std::vector<DofKind>& kinds, const ModeSelection& s,
                                ModeOptions o, const std::string& who) {
   if (s.count < 1)
@@ -21,8 +21,8 @@ std::vector<Mode> select_modes(const SparseMatrix& M, const SparseMatrix& K,
   o.count = filtered ? std::min(n - 1 > 0 ? n - 1 : 1, std::max(3 * s.count, s.count + 30))
                      : std::min(s.count, n);
   if (o.method != EigenMethod::sparse && n <= o.sparse_threshold) o.count = std::min(o.count, n);
-  const ModalResult r = compute_modes(M, SparseMatrix(), K, kinds, o);
-  std::vector<Mode> kept;
+  const BeamModalResult r = compute_modes(M, SparseMatrix(), K, kinds, o);
+  std::vector<BeamMode> kept;
   for (const auto& m : r.modes) {
     if (!s.types.empty() && std::find(s.types.begin(), s.types.end(), m.type) == s.types.end())
       continue;
@@ -42,8 +42,8 @@ std::vector<Mode> select_modes(const SparseMatrix& M, const SparseMatrix& K,
 }
 
 ModalModel build(const SparseMatrix& M, const SparseMatrix& K, const SparseMatrix& G,
-                 double omega, const std::vector<Mode>& modes, const ModeSelection& s,
-                 const std::function<double(const Vector&, const Mode&)>& scale_of,
+                 double omega, const std::vector<BeamMode>& modes, const ModeSelection& s,
+                 const std::function<double(const Vector&, const BeamMode&)>& scale_of,
                  const std::vector<std::string>& names) {
   const int r = static_cast<int>(modes.size()), n = static_cast<int>(M.rows());
   ModalModel mm;
@@ -52,7 +52,7 @@ ModalModel build(const SparseMatrix& M, const SparseMatrix& K, const SparseMatri
   mm.frequencies.resize(r);
   mm.damping_ratio.resize(r);
   for (int i = 0; i < r; ++i) {
-    const Mode& m = modes[static_cast<std::size_t>(i)];
+    const BeamMode& m = modes[static_cast<std::size_t>(i)];
     Vector x = m.shape.real();
     x /= scale_of(x, m);
     mm.shapes.col(i) = x;
@@ -105,7 +105,7 @@ ModalModel make_modal_model(const BeamMatrices& b, double omega, const ModeSelec
   const SteadyRotation st = b.steady(omega);
   const SparseMatrix& K = st.K;
   const auto modes = select_modes(st.M, K, kinds, s, o, "beam '" + b.name + "'");
-  auto scale = [&](const Vector& x, const Mode& m) {
+  auto scale = [&](const Vector& x, const BeamMode& m) {
     const bool tors = m.type == "torsion";
     double best = 0, val = 1;
     for (int i = 0; i < x.size(); ++i) {
@@ -156,7 +156,7 @@ ModalModel make_modal_model(const BeamMatrices& b, double omega, const ModeSelec
       d.blade = 1;
     }
   }
-  mm.model.op.set_info("source", "ase::structure::make_modal_model (" + b.name + ")");
+  mm.model.op.set_info("source", "ase::make_modal_model (" + b.name + ")");
   mm.model.normalize();
   return mm;
 }
@@ -167,15 +167,15 @@ ModalModel make_modal_model(const SparseMatrix& M, const SparseMatrix& K, const 
     throw DimensionError("modal model: " + std::to_string(names.size()) + " DOF names for " +
                          std::to_string(M.rows()) + " DOFs");
   const auto modes = select_modes(M, K, {}, s, o, "external M, K");
-  auto scale = [](const Vector& x, const Mode&) {
+  auto scale = [](const Vector& x, const BeamMode&) {
     Eigen::Index k = 0;
     x.cwiseAbs().maxCoeff(&k);
     return x(k);
   };
   ModalModel mm = build(M, K, SparseMatrix(), 0.0, modes, s, scale, names);
-  mm.model.op.set_info("source", "ase::structure::make_modal_model (external M, K)");
+  mm.model.op.set_info("source", "ase::make_modal_model (external M, K)");
   mm.model.normalize();
   return mm;
 }
 
-}  // namespace ase::structure
+}  // namespace ase

@@ -24,7 +24,7 @@
 
 #include "asekit/structure/modal_analysis.hpp"
 
-namespace ase::structure {
+namespace ase {
 
 /// Which modes to keep. Applied in order: type filter, band, then the lowest `count`.
 struct ModeSelection {
@@ -63,4 +63,4 @@ ModalModel make_modal_model(const SparseMatrix& M, const SparseMatrix& K,
                             const ModeSelection& select, const ModeOptions& options = {},
                             const std::vector<std::string>& dof_names = {});
 
-}  // namespace ase::structure
+}  // namespace ase

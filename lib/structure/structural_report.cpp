@@ -9,7 +9,7 @@
 #include "asekit/core/frequency_damping.hpp"
 #include "asekit/core/sweep_range.hpp"
 
-namespace ase::structure {
+namespace ase {
 namespace {
 
 // A fan plot sweeps the rotor speed only (rad/s), at most 100000 values.
@@ -40,14 +40,14 @@ StructuralModes structural_modes(const StructuralRun& run) {
   // Participation needs the modes themselves; the sweep keeps it for single speeds only.
   std::vector<std::string> warnings;
   FanPlot fp;
-  std::vector<ModalResult> single;
+  std::vector<BeamModalResult> single;
   std::string method;
   if (speeds.size() == 1) {
     single.push_back(compute_modes(bm, speeds[0], o));
     method = single[0].method;
     warnings = single[0].warnings;
     for (std::size_t i = 0; i < single[0].modes.size(); ++i) {
-      const Mode& m = single[0].modes[i];
+      const BeamMode& m = single[0].modes[i];
       fp.points.push_back({speeds[0], static_cast<int>(i) + 1, m.frequency, m.damping, m.type, 1.0});
     }
   } else {
@@ -87,4 +87,4 @@ StructuralModes structural_modes(const StructuralRun& run) {
   return out;
 }
 
-}  // namespace ase::structure
+}  // namespace ase

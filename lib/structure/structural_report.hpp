@@ -11,7 +11,7 @@
 
 #include "asekit/core/result_table.hpp"
 
-namespace ase::structure {
+namespace ase {
 
 struct StructuralRun {
   std::filesystem::path model;        ///< YAML structure model
@@ -39,4 +39,4 @@ struct StructuralModes {
 /// count < 1, unknown method) naming the option and value; the reader's errors for the file.
 StructuralModes structural_modes(const StructuralRun& run);
 
-}  // namespace ase::structure
+}  // namespace ase

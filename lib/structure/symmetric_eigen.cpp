@@ -12,7 +12,7 @@ extern "C" void dsygvd_(const int* itype, const char* jobz, const char* uplo, co
                         double* a, const int* lda, double* b, const int* ldb, double* w,
                         double* work, const int* lwork, int* iwork, const int* liwork, int* info);
 
-namespace ase::structure {
+namespace ase {
 
 SymmetricModes lowest_modes_dense(const Matrix& M, const Matrix& K, int count) {
   const int n = static_cast<int>(M.rows());
@@ -104,4 +104,4 @@ SymmetricModes lowest_modes_sparse(const Eigen::SparseMatrix<double>& M,
   return out;
 }
 
-}  // namespace ase::structure
+}  // namespace ase

@@ -7,7 +7,7 @@
 
 #include "asekit/core/state_space.hpp"
 
-namespace ase::structure {
+namespace ase {
 
 /// Eigenvalues ascending, eigenvectors M-orthonormal (columns).
 struct SymmetricModes {
@@ -26,4 +26,4 @@ SymmetricModes lowest_modes_dense(const Matrix& M, const Matrix& K, int count);
 SymmetricModes lowest_modes_sparse(const Eigen::SparseMatrix<double>& M,
                                    const Eigen::SparseMatrix<double>& K, int count, double shift);
 
-}  // namespace ase::structure
+}  // namespace ase

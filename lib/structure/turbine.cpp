@@ -10,7 +10,7 @@
 
 #include "asekit/core/error.hpp"
 
-namespace ase::structure {
+namespace ase {
 namespace {
 
 namespace fs = std::filesystem;
@@ -414,4 +414,4 @@ std::vector<NamedMode> turbine_modes(const AssembledStructure& st, const Turbine
   return out;
 }
 
-}  // namespace ase::structure
+}  // namespace ase

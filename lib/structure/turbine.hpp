@@ -26,7 +26,7 @@
 
 #include "asekit/structure/assembly.hpp"
 
-namespace ase::structure {
+namespace ase {
 
 /// What the turbine model is built from (ElastoDyn names in the comments).
 struct TurbineSpec {
@@ -86,4 +86,4 @@ struct NamedMode {
 std::vector<NamedMode> turbine_modes(const AssembledStructure& s, const TurbineSpec& spec,
                                      const TurbineOptions& options, int count);
 
-}  // namespace ase::structure
+}  // namespace ase

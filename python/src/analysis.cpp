@@ -115,7 +115,7 @@ py::dict frequency_response(const StateSpace& sys, const py::object& omega,
                   "input_names"_a = in_names, "output_names"_a = out_names);
 }
 
-py::object method_dict(const std::optional<ase::gust::MethodResult>& r) {
+py::object method_dict(const std::optional<ase::MethodResult>& r) {
   if (!r) return py::none();
   std::vector<double> rms, abar, rate, n0;
   for (const auto& o : r->outputs) {
@@ -136,35 +136,35 @@ py::dict gust_rms(const StateSpace& sys, const py::object& velocity, const std::
                   double scale_length, double sigma, const py::object& outputs,
                   const std::string& gust_input, const py::object& exclude_states,
                   const std::string& method, int vk_order, double rtol, double stability_margin) {
-  ase::gust::GustPlantOptions po;
+  ase::GustPlantOptions po;
   po.gust_input = gust_input;
   po.outputs = selection_text(outputs);
   po.exclude_states = selection_text(exclude_states);
   po.stability_margin = stability_margin;
-  const ase::gust::GustPlant plant = ase::gust::extract_gust_plant(sys, po);
+  const ase::GustPlant plant = ase::extract_gust_plant(sys, po);
   double v = 0.0;  // as ase-gust: the given speed, else the model's operating point V
   if (!velocity.is_none())
     v = velocity.cast<double>();
   else if (auto opv = sys.operating_point().get(ase::op::velocity))
     v = *opv;
-  const ase::gust::Turbulence t{ase::gust::spectrum_from_string(spectrum), scale_length, sigma, v};
-  ase::gust::GustOptions o;
-  o.method = ase::gust::method_from_string(method);
+  const ase::Turbulence t{ase::spectrum_from_string(spectrum), scale_length, sigma, v};
+  ase::GustOptions o;
+  o.method = ase::method_from_string(method);
   o.von_karman_order = vk_order;
   o.relative_tolerance = rtol;
-  ase::gust::GustResult r;
+  ase::GustResult r;
   {
     py::gil_scoped_release release;
-    r = ase::gust::gust_response(plant, t, o);
+    r = ase::gust_response(plant, t, o);
   }
   return py::dict(
       "output_names"_a = plant.output_names, "output_units"_a = plant.output_units,
       "gust_input"_a = plant.gust_input, "state_names"_a = plant.state_names,
       "warnings"_a = plant.warnings,
-      "turbulence"_a = py::dict("spectrum"_a = std::string(ase::gust::to_string(t.kind)),
+      "turbulence"_a = py::dict("spectrum"_a = std::string(ase::to_string(t.kind)),
                                 "scale_length"_a = t.scale_length, "sigma"_a = t.sigma,
                                 "velocity"_a = t.velocity),
-      "primary"_a = method_dict(std::optional<ase::gust::MethodResult>(r.primary())),
+      "primary"_a = method_dict(std::optional<ase::MethodResult>(r.primary())),
       "lyapunov"_a = method_dict(r.lyapunov), "frequency"_a = method_dict(r.frequency),
       "rms_relative_difference"_a = to_numpy(r.rms_relative_difference),
       "filter"_a = r.filter ? py::object(py::dict("description"_a = r.filter->description,
@@ -177,14 +177,14 @@ py::dict gust_rms(const StateSpace& sys, const py::object& velocity, const std::
 py::dict lqr(const py::object& A, const py::object& B, const py::object& Q, const py::object& R) {
   const Matrix a = to_matrix(A, "A"), b = to_matrix(B, "B"), q = to_matrix(Q, "Q"),
                r = to_matrix(R, "R");
-  ase::linalg::LqrResult l;
+  ase::LqrResult l;
   {
     py::gil_scoped_release release;
-    l = ase::linalg::lqr(a, b, q, r);
+    l = ase::lqr(a, b, q, r);
   }
   if (!l.riccati.ok())
     throw ase::NumericalError("LQR design failed: SB02MD " +
-                              std::string(ase::linalg::to_string(l.riccati.status)));
+                              std::string(ase::to_string(l.riccati.status)));
   return py::dict("K"_a = to_numpy(l.K), "X"_a = to_numpy(l.riccati.X),
                   "closed_loop_eigenvalues"_a = to_numpy(l.riccati.closed_loop_eigenvalues),
                   "rcond"_a = l.riccati.rcond, "residual"_a = l.riccati.residual);

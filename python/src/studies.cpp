@@ -114,7 +114,7 @@ py::dict gust_file(const std::string& plant, const std::string& at, const std::s
                    const std::string& spectrum, double scale_length, double sigma, double velocity,
                    bool covariance, bool discrete, const std::string& gradients, double u_ref,
                    double altitude) {
-  ase::gust::GustRunSpec s;
+  ase::GustRunSpec s;
   s.plant = plant;
   s.at = at;
   s.plant_options.outputs = outputs;
@@ -132,7 +132,7 @@ py::dict gust_file(const std::string& plant, const std::string& at, const std::s
   ase::ResultDocument d;
   {
     py::gil_scoped_release release;
-    d = ase::gust::run_gust(s);
+    d = ase::run_gust(s);
   }
   return document_to_dict(d);
 }
@@ -141,7 +141,7 @@ py::dict gust_study_file(const std::string& file, int threads) {
   ase::ResultDocument d;
   {
     py::gil_scoped_release release;
-    d = ase::gust::run_gust_study_file(file, {}, threads);
+    d = ase::run_gust_study_file(file, {}, threads);
   }
   return document_to_dict(d);
 }
@@ -152,11 +152,11 @@ py::dict tune_file(const std::string& file) {
   std::string status;
   {
     py::gil_scoped_release release;
-    const auto study = ase::control::build_tuning_study(ase::control::read_tuning_spec(file),
+    const auto study = ase::build_tuning_study(ase::read_tuning_spec(file),
                                                         ase::open_relinearizable);
-    const auto r = ase::control::solve(study.problem, study.solver);
-    ase::control::write_tuning_files(study, r);
-    d = ase::control::tuning_report(study, &r);
+    const auto r = ase::solve(study.problem, study.solver);
+    ase::write_tuning_files(study, r);
+    d = ase::tuning_report(study, &r);
     success = r.success;
     infeasible = r.infeasible;
     status = r.status;

@@ -21,7 +21,6 @@ using cd = std::complex<double>;
 
 cd siso(const StateSpace& m, double w) { return m.frequency_response(w)(0, 0); }
 
-using control::ElementKind;
 
 TEST(ControlElements, TransferFunctionsMatchTheirFormulas) {
   // The one controller vocabulary (control/controller_element.hpp), times in s, rad/s.
@@ -57,7 +56,7 @@ TEST(ControlElements, TransferFunctionsMatchTheirFormulas) {
   EXPECT_THROW(transfer_function_element({1, 0, 0}, {1, 1}, "t"), InputError);
   EXPECT_THROW(loop_element(ElementKind::lead_lag, {1.0, -1.0, 1.0}, "t"), InputError);
   EXPECT_THROW(loop_element(ElementKind::lead_lag, {1.0, 1.0}, "t"), InputError);
-  EXPECT_THROW(control::element_kind_from_string("pid"), InputError);
+  EXPECT_THROW(element_kind_from_string("pid"), InputError);
 }
 
 TEST(ControlLoops, ClosedLoopEqualsPOverOneMinusKP) {
@@ -128,25 +127,25 @@ std::vector<cd> sorted_poles(const StateSpace& m) {
 }
 
 TEST(ControlLoops, ControllerAsAseTuneWritesItGivesTheTunedClosedLoop) {
-  // ase-tune's closed loop is control::controller_state_space + dynamic_feedback; its result
+  // ase-tune's closed loop is controller_state_space + dynamic_feedback; its result
   // file lists each element as {kind: lead_lag, k: ..., T1: ..., T2: ...}. Pasted into a model
   // file's control loop, the same text must give the same closed loop.
   const FlightCondition fc = FlightCondition::from_velocity_density(120.0, 1.225);
   const StateSpace open =
       build_aeroelastic_plant(read_aeroelastic_file(goland_with("")), fc, {.loops = false});
-  control::ControllerStructure c;
-  c.gain = control::StructuredGain::full(Matrix::Zero(1, 1));
+  ControllerStructure c;
+  c.gain = StructuredGain::full(Matrix::Zero(1, 1));
   const int y = find_signal(open.outputs(), "tip_te_acc");
   ASSERT_GE(y, 0);
   Eigen::VectorXd theta(3);
   theta << -0.0021, 0.013, 0.0041;
   c.elements.push_back(
-      control::ControllerElement::siso("lead", ElementKind::lead_lag, 0, 0, theta));
+      ControllerElement::siso("lead", ElementKind::lead_lag, 0, 0, theta));
   const StateSpace k =
-      control::controller_state_space(c, c.parameters(), {"tip_te_acc"}, {"flap_cmd"});
+      controller_state_space(c, c.parameters(), {"tip_te_acc"}, {"flap_cmd"});
   const StateSpace tuned = dynamic_feedback(open, k);
   std::string element = "{kind: lead_lag";
-  const auto names = control::element_parameter_names(ElementKind::lead_lag);
+  const auto names = element_parameter_names(ElementKind::lead_lag);
   for (std::size_t j = 0; j < names.size(); ++j)
     element += ", " + names[j] + ": " + format_double(theta(static_cast<Eigen::Index>(j)));
   element += "}";

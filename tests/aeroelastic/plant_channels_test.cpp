@@ -362,9 +362,9 @@ TEST(ModelFileKeys, MisspelledKeysAreErrorsThatListTheAllowedOnes) {
 // ase-modes took an aeroelastic model file for a beam file (a line starting with `structure:`).
 TEST(ModelFileKeys, AnAeroelasticFileIsNotAStructureFile) {
   EXPECT_FALSE(
-      structure::is_structure_file(test::source_dir() / "models/goland_wing/aeroelastic.yaml"));
+      is_structure_file(test::source_dir() / "models/goland_wing/aeroelastic.yaml"));
   EXPECT_TRUE(
-      structure::is_structure_file(test::source_dir() / "models/goland_wing/goland_wing.yaml"));
+      is_structure_file(test::source_dir() / "models/goland_wing/goland_wing.yaml"));
   EXPECT_TRUE(is_aeroelastic_file(test::source_dir() / "models/goland_wing/aeroelastic.yaml"));
   EXPECT_FALSE(is_aeroelastic_file(test::source_dir() / "models/goland_wing/goland_wing.yaml"));
 }

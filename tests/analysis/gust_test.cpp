@@ -8,7 +8,7 @@
 #include "asekit/analysis/gust_study.hpp"
 #include "asekit/core/error.hpp"
 
-namespace ase::gust {
+namespace ase {
 namespace {
 
 // Plunge h (rigid: integrates h'), a damped mode q; a disturbance and a control input.
@@ -201,4 +201,4 @@ TEST(GustStudy, ParallelEqualsSerialAndRecordsFailures) {
 }
 
 }  // namespace
-}  // namespace ase::gust
+}  // namespace ase

@@ -11,7 +11,7 @@
 #include "asekit/analysis/gust_study.hpp"
 #include "asekit/core/error.hpp"
 
-namespace ase::gust {
+namespace ase {
 namespace {
 
 /// Stable lightly damped modes in a random basis, a gust column, four outputs (the last with a
@@ -158,4 +158,4 @@ TEST(GustVariants, StudyDecomposesEachPlantOnce) {
 }
 
 }  // namespace
-}  // namespace ase::gust
+}  // namespace ase

@@ -15,7 +15,7 @@
 
 namespace {
 
-using namespace ase::control;
+using namespace ase;
 using cd = std::complex<double>;
 
 cd response(const Realization& r, cd s) {
@@ -193,7 +193,7 @@ TEST(Lqg, ClosedLoopEigenvaluesAreRegulatorAndFilterEigenvalues) {
   A << 0, 1, -2, 0.1;  // unstable oscillator
   B << 0, 1;
   C << 1, 0;
-  const auto r = ase::control::lqg_controller(
+  const auto r = ase::lqg_controller(
       A, B, C, Eigen::Matrix2d::Identity(), Eigen::MatrixXd::Identity(1, 1),
       Eigen::Matrix2d::Identity(), Eigen::MatrixXd::Constant(1, 1, 0.1));
   Eigen::MatrixXd Acl(4, 4);

@@ -30,7 +30,7 @@ StateSpace first_order(double a, double b, double V) {
 }
 
 double variance(const StateSpace& s, int output) {
-  control::H2Plant p;
+  H2Plant p;
   p.name = "shaped";
   p.A = s.A();
   p.B = s.B();
@@ -40,45 +40,45 @@ double variance(const StateSpace& s, int output) {
   p.Cz = s.C().row(output);
   p.Dz = Matrix::Zero(1, s.num_inputs());
   p.Wz = Matrix::Identity(1, 1);
-  return control::evaluate_h2(p, Matrix::Zero(s.num_inputs(), 0), false).J;
+  return evaluate_h2(p, Matrix::Zero(s.num_inputs(), 0), false).J;
 }
 
 TEST(GustShaping, DrydenVarianceOfGustAndOfFirstOrderResponse) {
   const double a = 3.0, b = 2.0, V = 50.0;
-  control::GustShaping g;
-  g.turbulence.kind = gust::SpectrumKind::dryden;
+  GustShaping g;
+  g.turbulence.kind = SpectrumKind::dryden;
   g.turbulence.sigma = 1.5;
   g.turbulence.scale_length = 200.0;
-  const StateSpace s = control::shape_gust(first_order(a, b, V), g);
+  const StateSpace s = shape_gust(first_order(a, b, V), g);
   EXPECT_EQ(s.num_states(), 3);  // plant + Dryden (order 2)
   EXPECT_EQ(s.disturbances()[0].name, "gust_white");
   EXPECT_NEAR(variance(s, 1), 1.5 * 1.5, 1e-10);  // sigma^2, Dryden is exact
   // int_0^inf b^2 / (w^2 + a^2) Phi_t(w) dw by the trapezoid rule on w = tan(theta).
-  gust::Turbulence t = g.turbulence;
+  Turbulence t = g.turbulence;
   t.velocity = V;
   const int n = 200000;
-  double sum = 0.5 * b * b / (a * a) * gust::temporal_psd(t, 0.0);  // end point w = 0
+  double sum = 0.5 * b * b / (a * a) * temporal_psd(t, 0.0);  // end point w = 0
   for (int i = 1; i < n; ++i) {
     const double th = (std::numbers::pi / 2) * i / n, w = std::tan(th);
-    sum += b * b / (w * w + a * a) * gust::temporal_psd(t, w) * (1 + w * w);
+    sum += b * b / (w * w + a * a) * temporal_psd(t, w) * (1 + w * w);
   }
   const double integral = sum * (std::numbers::pi / 2) / n;
   EXPECT_NEAR(variance(s, 0), integral, 1e-6 * integral);
 }
 
 TEST(GustShaping, VelocityFromOperatingPointOrGiven) {
-  control::GustShaping g;
-  g.turbulence.kind = gust::SpectrumKind::dryden;
-  const auto s1 = control::shape_gust(first_order(1, 1, 80), g);
+  GustShaping g;
+  g.turbulence.kind = SpectrumKind::dryden;
+  const auto s1 = shape_gust(first_order(1, 1, 80), g);
   g.turbulence.velocity = 80;
-  const auto s2 = control::shape_gust(first_order(1, 1, 10), g);
+  const auto s2 = shape_gust(first_order(1, 1, 10), g);
   EXPECT_LT((s1.A() - s2.A()).norm(), 1e-14);
 }
 
 TEST(GustShaping, UnknownGustInputIsASignalError) {
-  control::GustShaping g;
+  GustShaping g;
   g.input = "turbulence";
-  EXPECT_THROW(control::shape_gust(first_order(1, 1, 50), g), SignalError);
+  EXPECT_THROW(shape_gust(first_order(1, 1, 50), g), SignalError);
 }
 
 }  // namespace

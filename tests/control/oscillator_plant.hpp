@@ -6,7 +6,7 @@
 
 #include "asekit/control/h2_cost.hpp"
 
-namespace ase::control::test {
+namespace ase::test {
 
 inline H2Plant two_mode_oscillator() {
   H2Plant p;
@@ -45,4 +45,4 @@ inline H2Plant one_mode_oscillator(double stiffness, const std::string& name) {
   return p;
 }
 
-}  // namespace ase::control::test
+}  // namespace ase::test

@@ -8,11 +8,11 @@
 
 namespace {
 
-using namespace ase::control;
+using namespace ase;
 
 TuningProblem unreachable_damping() {
   TuningProblem pb;
-  pb.plants = {ase::control::test::one_mode_oscillator(1.0, "slow")};
+  pb.plants = {ase::test::one_mode_oscillator(1.0, "slow")};
   Eigen::MatrixXd K(1, 2);
   K << -0.4, -0.6;
   pb.gain = StructuredGain::full(K);

@@ -9,10 +9,10 @@
 
 namespace {
 
-using namespace ase::control;
+using namespace ase;
 
 H2Plant oscillator(double stiffness, const std::string& name) {
-  return ase::control::test::one_mode_oscillator(stiffness, name);
+  return ase::test::one_mode_oscillator(stiffness, name);
 }
 
 TuningProblem two_plants(Aggregate agg) {

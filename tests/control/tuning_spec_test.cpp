@@ -11,7 +11,6 @@
 namespace {
 
 using namespace ase;
-using namespace ase::control;
 
 const std::string kPlant =
     (test::source_dir() / "models/two_dof_oscillator/two_dof_oscillator.yaml").string();

@@ -4,7 +4,7 @@
 
 #include <thread>
 
-namespace ase::linalg {
+namespace ase {
 namespace {
 
 // With OpenBLAS loaded (Debian's default BLAS) the guard gives one thread and restores the
@@ -27,4 +27,4 @@ TEST(SingleThreadedBlas, OneThreadWhileAliveAndRestoredAfterNestedGuards) {
 }
 
 }  // namespace
-}  // namespace ase::linalg
+}  // namespace ase

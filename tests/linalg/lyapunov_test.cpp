@@ -9,7 +9,7 @@
 #include "slicot_example.hpp"
 #include "support/test_support.hpp"
 
-namespace ase::linalg {
+namespace ase {
 namespace {
 
 // SLICOT reference example (../shared/data/slicot/SB03MD.dat/.res, SLICOT-Reference
@@ -139,4 +139,4 @@ TEST(OutputCovariance, EqualsCXCtOfTheFullSolve) {
 }
 
 }  // namespace
-}  // namespace ase::linalg
+}  // namespace ase

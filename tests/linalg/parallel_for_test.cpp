@@ -29,13 +29,13 @@ TEST(ParallelFor, EveryCaseOnceWhateverTheThreadCount) {
 }
 
 TEST(ParallelFor, OneBlasThreadInsideTheWorkers) {
-  const int before = linalg::blas_thread_count();
+  const int before = blas_thread_count();
   std::atomic<int> wrong{0};
   parallel_for(8, 2, [&](std::size_t) {
-    if (before > 1 && linalg::blas_thread_count() != 1) ++wrong;
+    if (before > 1 && blas_thread_count() != 1) ++wrong;
   });
   EXPECT_EQ(wrong.load(), 0);
-  EXPECT_EQ(linalg::blas_thread_count(), before);
+  EXPECT_EQ(blas_thread_count(), before);
 }
 
 TEST(ParallelFor, FirstErrorIsRethrownAfterTheWorkersStop) {

@@ -8,7 +8,7 @@
 #include "slicot_example.hpp"
 #include "support/test_support.hpp"
 
-namespace ase::linalg {
+namespace ase {
 namespace {
 
 // SLICOT reference example (../shared/data/slicot/SB02MD.dat/.res, SLICOT-Reference
@@ -88,4 +88,4 @@ TEST(Riccati, BadInputThrows) {
 }
 
 }  // namespace
-}  // namespace ase::linalg
+}  // namespace ase

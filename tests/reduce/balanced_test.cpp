@@ -14,7 +14,7 @@ namespace {
 TEST(BalancedReduce, ErrorWithinTheAPrioriBoundAtEveryOrder) {
   const StateSpace sys = test::random_stable(10, 2, 2, 7);
   for (auto method : {BalancedMethod::truncation, BalancedMethod::singular_perturbation})
-    for (auto bal : {slicot::Balancing::square_root, slicot::Balancing::balancing_free})
+    for (auto bal : {Balancing::square_root, Balancing::balancing_free})
       for (int r = 1; r <= 8; ++r) {
         BalancedOptions o;
         o.method = method;
@@ -121,10 +121,10 @@ TEST(BalancedReduce, RigidBodyModesReduceWithATolerance) {
   ASSERT_TRUE(err.ok) << err.message;
   EXPECT_LE(err.hinf, red.bound * (1 + 1e-8) + 1e-12);
   // Without the split AB09AD refuses: the plain stable routine sees an unstable A.
-  slicot::Ab09Request req;
+  Ab09Request req;
   req.fixed_order = false;
   req.tol1 = 1e-4;
-  EXPECT_FALSE(slicot::ab09ad(A, B, C, req).status.ok());
+  EXPECT_FALSE(ab09ad(A, B, C, req).status.ok());
 }
 
 TEST(BalancedReduce, ClearErrors) {

@@ -15,12 +15,12 @@ namespace {
 // The factors solve the two Lyapunov equations (residual relative to the terms).
 TEST(GramianFactors, SolveBothLyapunovEquationsOnTheSchurForm) {
   const StateSpace sys = test::random_stable(13, 2, 3, 17);
-  const auto split = slicot::tb01kd_unstable_first(sys.A(), sys.B(), sys.C(), -1e-6);
+  const auto split = tb01kd_unstable_first(sys.A(), sys.B(), sys.C(), -1e-6);
   ASSERT_TRUE(split.status.ok());
   ASSERT_EQ(split.num_unstable, 0);
   // TB01KD with an empty unstable block is an orthogonal Schur transformation.
   EXPECT_LT((split.U.transpose() * split.U - Matrix::Identity(13, 13)).norm(), 1e-13);
-  const auto g = slicot::gramian_factors_schur(split.A, split.B, split.C);
+  const auto g = gramian_factors_schur(split.A, split.B, split.C);
   ASSERT_TRUE(g.status.ok()) << g.status.message;
   EXPECT_LT(g.S.triangularView<Eigen::StrictlyLower>().toDenseMatrix().norm(), 1e-300);
   EXPECT_LT(g.R.triangularView<Eigen::StrictlyLower>().toDenseMatrix().norm(), 1e-300);
@@ -34,7 +34,7 @@ TEST(GramianFactors, SolveBothLyapunovEquationsOnTheSchurForm) {
 TEST(GramianFactors, UnstableMatrixIsReported) {
   Matrix A(2, 2);
   A << 0.5, 1.0, 0.0, -1.0;
-  const auto g = slicot::gramian_factors_schur(A, Matrix::Ones(2, 1), Matrix::Ones(1, 2));
+  const auto g = gramian_factors_schur(A, Matrix::Ones(2, 1), Matrix::Ones(1, 2));
   EXPECT_FALSE(g.status.ok());
   EXPECT_NE(g.status.message.find("not stable"), std::string::npos) << g.status.message;
 }
@@ -44,18 +44,18 @@ TEST(GramianFactors, UnstableMatrixIsReported) {
 // (r <= n/2) and the full SVD (r > n/2) are exercised.
 TEST(BalancingProjection, BiorthogonalAndBalanced) {
   const StateSpace sys = test::random_stable(12, 2, 2, 29);
-  const auto split = slicot::tb01kd_unstable_first(sys.A(), sys.B(), sys.C(), -1e-6);
-  const auto g = slicot::gramian_factors_schur(split.A, split.B, split.C);
+  const auto split = tb01kd_unstable_first(sys.A(), sys.B(), sys.C(), -1e-6);
+  const auto g = gramian_factors_schur(split.A, split.B, split.C);
   const Matrix P = g.S * g.S.transpose(), Q = g.R.transpose() * g.R;
   for (int r : {3, 6, 9}) {
     OrderSelection sel;
     sel.order = r;
-    for (auto bal : {slicot::Balancing::square_root, slicot::Balancing::balancing_free}) {
+    for (auto bal : {Balancing::square_root, Balancing::balancing_free}) {
       const auto p = balancing_projection(g.S, g.R, sel, bal);
       ASSERT_EQ(p.order, r);
       ASSERT_EQ(p.Tr.cols(), r);
       EXPECT_LT((p.Tl * p.Tr - Matrix::Identity(r, r)).norm(), 1e-10) << r;
-      if (bal == slicot::Balancing::square_root) {
+      if (bal == Balancing::square_root) {
         const Matrix Sigma = p.hsv.head(r).asDiagonal();
         EXPECT_LT((p.Tl * P * p.Tl.transpose() - Sigma).norm(), 1e-10 * p.hsv(0)) << r;
         EXPECT_LT((p.Tr.transpose() * Q * p.Tr - Sigma).norm(), 1e-10 * p.hsv(0)) << r;
@@ -65,7 +65,7 @@ TEST(BalancingProjection, BiorthogonalAndBalanced) {
   // Hankel singular values: sqrt of the eigenvalues of P Q.
   OrderSelection sel;
   sel.tolerance = 1e-3;
-  const auto p = balancing_projection(g.S, g.R, sel, slicot::Balancing::balancing_free);
+  const auto p = balancing_projection(g.S, g.R, sel, Balancing::balancing_free);
   Eigen::EigenSolver<Matrix> es(P * Q);
   std::vector<double> lam;
   for (auto l : es.eigenvalues()) lam.push_back(std::sqrt(l.real()));
@@ -90,17 +90,17 @@ TEST(BalancedTruncation, MatchesSlicotAB09MD) {
   C.leftCols(14) = st.C();
   const StateSpace sys =
       StateSpace::without_disturbances(T * A * T.inverse(), T * B, C * T.inverse(), st.D());
-  for (auto bal : {slicot::Balancing::square_root, slicot::Balancing::balancing_free})
+  for (auto bal : {Balancing::square_root, Balancing::balancing_free})
     for (int r : {3, 6, 10, 13}) {
       BalancedOptions o;
       o.balancing = bal;
       o.order = r;
       const auto ours = balanced_reduce(sys, o);
-      slicot::Ab09Request req;
+      Ab09Request req;
       req.balancing = bal;
       req.order = r;
       req.alpha = ours.alpha;
-      const auto ref = slicot::ab09md(sys.A(), sys.B(), sys.C(), req);
+      const auto ref = ab09md(sys.A(), sys.B(), sys.C(), req);
       ASSERT_TRUE(ref.status.ok()) << ref.status.message;
       ASSERT_EQ(ref.order, r);
       ASSERT_EQ(ref.num_unstable, ours.num_unstable);
@@ -130,11 +130,11 @@ TEST(BalancedTruncation, EquilibrationIsASimilarity) {
   o.equilibrate = true;
   const auto eq = balanced_reduce(bad, o);
   EXPECT_LT((plain.hsv - eq.hsv).norm(), 1e-9 * plain.hsv(0));
-  slicot::Ab09Request req;
+  Ab09Request req;
   req.order = 4;
   req.equilibrate = true;
   req.alpha = eq.alpha;
-  const auto ref = slicot::ab09md(bad.A(), bad.B(), bad.C(), req);
+  const auto ref = ab09md(bad.A(), bad.B(), bad.C(), req);
   ASSERT_TRUE(ref.status.ok());
   const StateSpace refm = StateSpace::without_disturbances(ref.A, ref.B, ref.C, s.D());
   for (double w : {0.0, 0.7, 2.0, 9.0, 40.0}) {

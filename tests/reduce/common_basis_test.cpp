@@ -63,7 +63,7 @@ double max_tf_difference(const StateSpace& a, const StateSpace& b) {
 // Glover's bound flagged as guaranteed.
 TEST(CommonBasis, OnePlantIsBalancedTruncation) {
   const StateSpace sys = chain(0.0);
-  for (auto bal : {slicot::Balancing::square_root, slicot::Balancing::balancing_free}) {
+  for (auto bal : {Balancing::square_root, Balancing::balancing_free}) {
     CommonBasisOptions co;
     co.balancing = bal;
     co.order = 5;

@@ -49,9 +49,9 @@ TEST(GawronskiJuang, BandGramiansMatchQuadrature) {
   Pq *= (w2 - w1) / (3.0 * steps) / std::numbers::pi;
   Qq *= (w2 - w1) / (3.0 * steps) / std::numbers::pi;
   const Matrix Sb = gawronski_juang_s(A, w2) - gawronski_juang_s(A, w1);
-  const auto p = linalg::solve_lyapunov(A, sys.B() * sys.B().transpose());
+  const auto p = solve_lyapunov(A, sys.B() * sys.B().transpose());
   const auto q =
-      linalg::solve_lyapunov(A, sys.C().transpose() * sys.C(), linalg::LyapunovForm::observability);
+      solve_lyapunov(A, sys.C().transpose() * sys.C(), LyapunovForm::observability);
   ASSERT_TRUE(p.ok() && q.ok());
   const Matrix &P = p.X, &Q = q.X;
   const Matrix Pb = Sb * P + P * Sb.transpose(), Qb = Sb.transpose() * Q + Q * Sb;

@@ -17,18 +17,18 @@
 namespace ase {
 namespace {
 
-structure::BeamModel hingeless_blade(double length) {
-  structure::BeamModel b;
+BeamModel hingeless_blade(double length) {
+  BeamModel b;
   b.name = "hingeless";
   b.length = length;
   b.elements = 6;
   b.active = {false, true, true, true};
   b.pitch = 0.15;  // section axes pitched: flap and lag modes couple
   b.properties.mass = {{0.0, 1.0}, {14.0, 9.0}};
-  b.properties.ei_flap = structure::PropertyTable::uniform(3.0e5);
-  b.properties.ei_lag = structure::PropertyTable::uniform(2.0e6);
-  b.properties.gj = structure::PropertyTable::uniform(1.0e5);
-  b.properties.mass_radius_y = structure::PropertyTable::uniform(0.08);
+  b.properties.ei_flap = PropertyTable::uniform(3.0e5);
+  b.properties.ei_lag = PropertyTable::uniform(2.0e6);
+  b.properties.gj = PropertyTable::uniform(1.0e5);
+  b.properties.mass_radius_y = PropertyTable::uniform(0.08);
   b.modal_damping = {0.01, 0.02};
   return b;
 }
@@ -40,7 +40,7 @@ RotorParameters elastic_forward_flight(bool pitt_peters) {
   p.inflow_ratio = pitt_peters ? 0.01 : 0.04;
   p.dynamic_inflow = pitt_peters;
   auto s = std::make_shared<ElasticBladeSpec>();
-  s->beam = std::make_shared<const structure::BeamModel>(hingeless_blade(5.6));
+  s->beam = std::make_shared<const BeamModel>(hingeless_blade(5.6));
   s->flap_modes = 2;
   s->lag_modes = 1;
   s->source = "hingeless";

@@ -11,7 +11,7 @@
 #include "asekit/structure/assembly.hpp"
 #include "asekit/structure/modal_analysis.hpp"
 
-namespace ase::structure {
+namespace ase {
 namespace {
 
 using ::testing::HasSubstr;
@@ -82,7 +82,7 @@ TEST(Assembly, PlacedCantileverMatchesTheBeamAlone) {
   ModeOptions o;
   o.count = 8;
   o.gyroscopic = false;
-  const ModalResult ref = compute_modes(structure::assemble(b), 0.0, o);
+  const BeamModalResult ref = compute_modes(assemble(b), 0.0, o);
   Assembly a;
   a.beams.push_back({"tower", b, Eigen::Vector3d(5, -4, 2), tilted_axes(), {}, {}});
   a.joints.push_back({"base", JointKind::rigid, "ground", "tower", Eigen::Vector3d(5, -4, 2),
@@ -172,4 +172,4 @@ TEST(Assembly, BadInputNamesTheItem) {
 }
 
 }  // namespace
-}  // namespace ase::structure
+}  // namespace ase

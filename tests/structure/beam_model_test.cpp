@@ -15,7 +15,7 @@
 #include "asekit/core/sweep_range.hpp"
 #include "support/test_support.hpp"
 
-namespace ase::structure {
+namespace ase {
 namespace {
 
 using ::testing::HasSubstr;
@@ -60,7 +60,7 @@ TEST(BeamAssembly, PointMassAddsRigidBodyInertia) {
   // and six rigid-body modes are flagged with a warning naming the beam.
   ModeOptions o;
   o.count = 8;
-  const ModalResult r = compute_modes(bm, 0.0, o);
+  const BeamModalResult r = compute_modes(bm, 0.0, o);
   ASSERT_FALSE(r.warnings.empty());
   EXPECT_THAT(r.warnings[0], HasSubstr("cantilever"));
   EXPECT_THAT(r.warnings[0], HasSubstr("rigid-body"));
@@ -74,7 +74,7 @@ TEST(EigenPaths, SparseAndDenseGiveTheSameModes) {
   dense.method = EigenMethod::dense;
   sparse.method = EigenMethod::sparse;
   dense.gyroscopic = sparse.gyroscopic = false;
-  const ModalResult a = compute_modes(bm, 5.0, dense), b = compute_modes(bm, 5.0, sparse);
+  const BeamModalResult a = compute_modes(bm, 5.0, dense), b = compute_modes(bm, 5.0, sparse);
   ASSERT_EQ(a.modes.size(), 12u);
   ASSERT_EQ(b.modes.size(), 12u);
   EXPECT_EQ(b.method, "sparse-lanczos-cholmod");
@@ -88,7 +88,7 @@ TEST(EigenPaths, SparseAndDenseGiveTheSameModes) {
   // so agreement is to the projection error.
   dense.gyroscopic = sparse.gyroscopic = true;
   dense.count = sparse.count = 4;
-  const ModalResult c = compute_modes(bm, 5.0, dense), d = compute_modes(bm, 5.0, sparse);
+  const BeamModalResult c = compute_modes(bm, 5.0, dense), d = compute_modes(bm, 5.0, sparse);
   for (int i = 0; i < 4; ++i) EXPECT_NEAR(c.modes[i].frequency / d.modes[i].frequency, 1.0, 1e-4);
 }
 
@@ -272,4 +272,4 @@ TEST(ExternalMatrices, MatrixMarketModalReduction) {
 }
 
 }  // namespace
-}  // namespace ase::structure
+}  // namespace ase

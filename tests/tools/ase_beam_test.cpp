@@ -44,14 +44,14 @@ TEST(AseBeam, VersionNamesTheTool) {
 }
 
 TEST(AseBeam, JsonIsTheLibraryTableAndCsvGoesToTheFile) {
-  // ase-beam writes structure::structural_modes' document through the shared writer.
+  // ase-beam writes structural_modes' document through the shared writer.
   const std::string path =
       (test::source_dir() / "models/uniform_blade/uniform_blade.yaml").string();
-  structure::StructuralRun run;
+  StructuralRun run;
   run.model = path;
   run.count = 3;
   run.rotor_speed = 12.0;
-  const auto lib = structure::structural_modes(run);
+  const auto lib = structural_modes(run);
   const ResultTable& t = lib.document.table("modes");
   const auto dir = test::temp_dir();
   const auto r = test::run_tool("ase-beam", model("uniform_blade") + " --count 3 --rotor-speed 12 -q -o '" +

@@ -5,7 +5,7 @@
 #include <Eigen/Dense>
 #include <optional>
 
-namespace ase::aero_detail {
+namespace ase::detail {
 
 /// min ||A x - y||_2 subject to C x = d, for every column of Y (with the matching column of
 /// Dc). Null-space method: x = x_p + N z with C x_p = d and C N = 0. Returns nothing when the
@@ -15,4 +15,4 @@ std::optional<Eigen::MatrixXd> constrained_least_squares(const Eigen::MatrixXd& 
                                                          const Eigen::MatrixXd& C,
                                                          const Eigen::MatrixXd& Dc);
 
-}  // namespace ase::aero_detail
+}  // namespace ase::detail

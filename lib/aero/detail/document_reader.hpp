@@ -16,7 +16,7 @@
 #include "asekit/io/document.hpp"
 #include "asekit/io/number_format.hpp"
 
-namespace ase::aero_detail {
+namespace ase::detail {
 
 using Matrix = Eigen::MatrixXd;
 
@@ -94,4 +94,4 @@ struct Reader {
   }
 };
 
-}  // namespace ase::aero_detail
+}  // namespace ase::detail

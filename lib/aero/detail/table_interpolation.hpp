@@ -8,7 +8,7 @@
 
 #include "asekit/aero/gaf_table.hpp"
 
-namespace ase::aero_detail {
+namespace ase::detail {
 
 /// Value at `x` of the interpolant through (xs[i], ys[i]); xs strictly increasing, x inside
 /// [xs.front(), xs.back()] (the caller checks). Linear, or natural cubic spline (zero second
@@ -17,4 +17,4 @@ ComplexMatrix interpolate_matrices(const std::vector<double>& xs,
                                    const std::vector<ComplexMatrix>& ys, double x,
                                    GafInterpolation method);
 
-}  // namespace ase::aero_detail
+}  // namespace ase::detail

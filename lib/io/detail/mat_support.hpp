@@ -8,7 +8,7 @@
 #include <memory>
 #include <string>
 
-namespace ase::mat_detail {
+namespace ase::detail {
 
 /// The last message matio logged on this thread (matio prints by default; the library never
 /// prints, so messages go into exception texts instead).
@@ -35,4 +35,4 @@ void verify_written_mat(const std::string& tmp, const std::string& target, size_
 /// .mat char arrays hold UTF-16 code units; asekit strings are UTF-8.
 std::u16string utf8_to_utf16(const std::string& s);
 
-}  // namespace ase::mat_detail
+}  // namespace ase::detail

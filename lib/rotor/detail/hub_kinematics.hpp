@@ -17,7 +17,7 @@
 
 #include <Eigen/Core>
 
-namespace ase::rotor_detail {
+namespace ase::detail {
 
 template <typename T>
 using Vec3 = Eigen::Matrix<T, 3, 1>;
@@ -130,4 +130,4 @@ SupportInertia<T> support_inertia(const BodyMotion<T>& b, const Vec3<T>& force,
   return {M_pivot.dot(b.g_roll), M_pivot.dot(b.g_pitch), moment(2) + dH(2)};
 }
 
-}  // namespace ase::rotor_detail
+}  // namespace ase::detail

@@ -35,7 +35,7 @@ struct BeamEvaluator {
     Eigen::Vector3d offset;  ///< beam axes, from the node (not turned by the pitch)
   };
 
-  structure::BeamModel model;
+  BeamModel model;
   std::string who;                            ///< "file: beam 'name'" for messages
   int num_aug = 0;                            ///< augmented DOFs
   std::vector<int> public_to_aug;             ///< index of each public DOF

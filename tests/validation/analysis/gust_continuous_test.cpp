@@ -9,7 +9,7 @@
 #include "asekit/analysis/gust_rms.hpp"
 #include "asekit/core/error.hpp"
 
-namespace ase::gust {
+namespace ase {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
@@ -160,4 +160,4 @@ TEST(GustValidation, MissingVelocityIsAClearError) {
 }
 
 }  // namespace
-}  // namespace ase::gust
+}  // namespace ase

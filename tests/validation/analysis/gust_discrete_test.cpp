@@ -9,7 +9,7 @@
 #include "asekit/analysis/gust_discrete.hpp"
 #include "asekit/core/error.hpp"
 
-namespace ase::gust {
+namespace ase {
 namespace {
 
 GustPlant first_order(double a) {
@@ -94,4 +94,4 @@ TEST(DiscreteGustValidation, MissingVelocityIsAClearError) {
 }
 
 }  // namespace
-}  // namespace ase::gust
+}  // namespace ase

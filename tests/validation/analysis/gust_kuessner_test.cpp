@@ -14,7 +14,7 @@
 #include "asekit/analysis/gust_discrete.hpp"
 #include "asekit/analysis/time_response.hpp"
 
-namespace ase::gust {
+namespace ase {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
@@ -91,4 +91,4 @@ TEST(KuessnerValidation, OneMinusCosineGustLiftMatchesDuhamelIntegral) {
 }
 
 }  // namespace
-}  // namespace ase::gust
+}  // namespace ase

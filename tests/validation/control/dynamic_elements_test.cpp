@@ -11,7 +11,7 @@
 
 namespace {
 
-using namespace ase::control;
+using namespace ase;
 
 H2Plant chain(double k, const std::string& name) {
   H2Plant p;

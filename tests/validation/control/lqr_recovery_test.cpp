@@ -8,7 +8,7 @@
 
 namespace {
 
-using namespace ase::control;
+using namespace ase;
 
 struct Plant {
   Eigen::MatrixXd A, B, Q, R;

@@ -51,12 +51,12 @@ TEST(SlicotAB09AD, HankelSingularValuesAndReducedModelMatchExample) {
   const Matrix Ar = test::read_slicot_block(res, "Ar is", 5), Br = test::read_slicot_block(res, "Br is", 5),
                Cr = test::read_slicot_block(res, "Cr is", 3);
   // Example data: N=7 M=2 P=3, TOL=0.1, DICO=C, JOB=N, EQUIL=N, ORDSEL=A.
-  for (auto bal : {slicot::Balancing::balancing_free, slicot::Balancing::square_root}) {
-    slicot::Ab09Request req;
+  for (auto bal : {Balancing::balancing_free, Balancing::square_root}) {
+    Ab09Request req;
     req.balancing = bal;
     req.fixed_order = false;
     req.tol1 = ex.header.at(4);
-    const auto r = slicot::ab09ad(ex.A, ex.B, ex.C, req);
+    const auto r = ab09ad(ex.A, ex.B, ex.C, req);
     ASSERT_TRUE(r.status.ok()) << r.status.message;
     EXPECT_EQ(r.order, 5);
     ASSERT_EQ(r.hsv.size(), 7);
@@ -92,11 +92,11 @@ TEST(SlicotAB09BD, SpaMatchesExampleAndKeepsDcGain) {
   const Matrix Ar = test::read_slicot_block(res, "Ar is", 5), Br = test::read_slicot_block(res, "Br is", 5),
                Cr = test::read_slicot_block(res, "Cr is", 3), Dr = test::read_slicot_block(res, "Dr is", 3);
   // N=7 M=2 P=3, TOL1=0.1, TOL2=1e-14, DICO=C, JOB=N, EQUIL=N, ORDSEL=A.
-  slicot::Ab09Request req;
+  Ab09Request req;
   req.fixed_order = false;
   req.tol1 = ex.header.at(4);
   req.tol2 = ex.header.at(5);
-  const auto r = slicot::ab09bd(ex.A, ex.B, ex.C, ex.D, req);
+  const auto r = ab09bd(ex.A, ex.B, ex.C, ex.D, req);
   ASSERT_TRUE(r.status.ok()) << r.status.message;
   EXPECT_EQ(r.order, 5);
   EXPECT_EQ(r.minimal_order, 7);
@@ -109,7 +109,7 @@ TEST(SlicotAB09BD, SpaMatchesExampleAndKeepsDcGain) {
   BalancedOptions o;
   o.method = BalancedMethod::singular_perturbation;
   o.order = 5;
-  o.balancing = slicot::Balancing::square_root;
+  o.balancing = Balancing::square_root;
   const auto red = balanced_reduce(sys, o);
   EXPECT_LT(tf_mismatch(Ar, Br, Cr, Dr, red.model.A(), red.model.B(), red.model.C(), red.model.D()),
             2e-3);
@@ -129,12 +129,12 @@ TEST(SlicotAB09ND, AlphaStablePartReducedAndUnstablePartKept) {
   // N=7 M=2 P=3 NR=0, ALPHA=-0.6, TOL1=0.1, TOL2=1e-14, DICO=C, JOB=N, EQUIL=N, ORDSEL=A.
   const double alpha = ex.header.at(4);
   ASSERT_DOUBLE_EQ(alpha, -0.6);
-  slicot::Ab09Request req;
+  Ab09Request req;
   req.fixed_order = false;
   req.alpha = alpha;
   req.tol1 = ex.header.at(5);
   req.tol2 = ex.header.at(6);
-  const auto r = slicot::ab09nd(ex.A, ex.B, ex.C, ex.D, req);
+  const auto r = ab09nd(ex.A, ex.B, ex.C, ex.D, req);
   ASSERT_TRUE(r.status.ok()) << r.status.message;
   EXPECT_EQ(r.order, 5);
   EXPECT_EQ(r.num_unstable, 2);  // the pair -0.518 +- 3.12j lies right of -0.6

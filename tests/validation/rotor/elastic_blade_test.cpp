@@ -22,9 +22,9 @@
 namespace ase {
 namespace {
 
-std::shared_ptr<ElasticBladeSpec> spec_of(structure::BeamModel beam, int flap, int lag) {
+std::shared_ptr<ElasticBladeSpec> spec_of(BeamModel beam, int flap, int lag) {
   auto s = std::make_shared<ElasticBladeSpec>();
-  s->beam = std::make_shared<const structure::BeamModel>(std::move(beam));
+  s->beam = std::make_shared<const BeamModel>(std::move(beam));
   s->flap_modes = flap;
   s->lag_modes = lag;
   s->source = "test beam";
@@ -43,7 +43,7 @@ std::vector<double> frequencies(const SecondOrderModel& so) {
 
 TEST(ElasticBlade, AeroOffFrequenciesAreTheRotatingBeamModesAndTheFanPlot) {
   const auto file =
-      structure::read_beam_file(test::source_dir() / "models/uniform_blade/uniform_blade.yaml");
+      read_beam_file(test::source_dir() / "models/uniform_blade/uniform_blade.yaml");
   // NREL/TP-500-35328: flap (Table 6, analytical) and lag (Table 7, RCAS; EB + rotary inertia)
   // at 6 and 12 rad/s.
   struct Case {
@@ -75,12 +75,12 @@ TEST(ElasticBlade, AeroOffFrequenciesAreTheRotatingBeamModesAndTheFanPlot) {
     // lib/structure's modes at the same speed, each three times (one per blade).
     std::vector<double> ref(m.elastic_blade()->frequencies.data(),
                             m.elastic_blade()->frequencies.data() + 5);
-    structure::BeamModel b = file.beam;
+    BeamModel b = file.beam;
     b.rotation.speed = c.omega;
-    const auto bm = structure::assemble(b);
-    structure::ModeOptions opt;
+    const auto bm = assemble(b);
+    ModeOptions opt;
     opt.gyroscopic = false;  // symmetric problem, as make_modal_model
-    const auto modes = structure::compute_modes(bm, c.omega, opt);
+    const auto modes = compute_modes(bm, c.omega, opt);
     std::vector<double> expected;
     for (const auto& mode : modes.modes)
       if (mode.type == "flap" || mode.type == "lag") expected.push_back(mode.frequency);
@@ -103,19 +103,19 @@ TEST(ElasticBlade, AeroOffFrequenciesAreTheRotatingBeamModesAndTheFanPlot) {
 
 // A blade pinned at the hinge offset, stiff in bending: its first flap and lag modes are the
 // rigid flap and lag rotations about the hinge.
-structure::BeamModel stiff_pinned_blade(double length, double mass, double flap_spring,
+BeamModel stiff_pinned_blade(double length, double mass, double flap_spring,
                                         double lag_spring, double ei = 1e11) {
-  structure::BeamModel b;
+  BeamModel b;
   b.name = "stiff_pinned";
   b.length = length;
   b.elements = 6;
   b.active = {false, true, true, false};  // lag, flap
-  b.root = structure::Boundary::pinned;
-  b.properties.mass = structure::PropertyTable::uniform(mass);
-  b.properties.ei_flap = structure::PropertyTable::uniform(ei);
-  b.properties.ei_lag = structure::PropertyTable::uniform(ei);
-  if (flap_spring > 0) b.springs.push_back({0.0, structure::DofKind::flap_slope, flap_spring});
-  if (lag_spring > 0) b.springs.push_back({0.0, structure::DofKind::lag_slope, lag_spring});
+  b.root = Boundary::pinned;
+  b.properties.mass = PropertyTable::uniform(mass);
+  b.properties.ei_flap = PropertyTable::uniform(ei);
+  b.properties.ei_lag = PropertyTable::uniform(ei);
+  if (flap_spring > 0) b.springs.push_back({0.0, DofKind::flap_slope, flap_spring});
+  if (lag_spring > 0) b.springs.push_back({0.0, DofKind::lag_slope, lag_spring});
   return b;
 }
 

@@ -12,14 +12,14 @@
 #include "asekit/structure/modal_analysis.hpp"
 #include "support/test_support.hpp"
 
-namespace ase::structure {
+namespace ase {
 namespace {
 
 BeamModel bundled(const std::string& name) {
   return read_beam_file(test::source_dir() / "models" / name / (name + ".yaml")).beam;
 }
 
-std::vector<double> of_type(const ModalResult& r, const std::string& type) {
+std::vector<double> of_type(const BeamModalResult& r, const std::string& type) {
   std::vector<double> f;
   for (const auto& m : r.modes)
     if (m.type == type) f.push_back(m.frequency);
@@ -32,7 +32,7 @@ TEST(SpinningCable, MatchesOmegaSqrtK2KMinus1) {
   ModeOptions o;
   o.count = 3;
   for (double omega : {2.0, 10.0, 50.0}) {
-    const ModalResult r = compute_modes(bm, omega, o);
+    const BeamModalResult r = compute_modes(bm, omega, o);
     ASSERT_EQ(r.modes.size(), 3u);
     for (int k = 1; k <= 3; ++k)
       EXPECT_NEAR(r.modes[k - 1].frequency / (omega * std::sqrt(k * (2.0 * k - 1))), 1.0, 1e-3)
@@ -50,7 +50,7 @@ TEST(Tower1p5MW, MatchesTable4WithCorrectedLabels) {
   const BeamModel b = bundled("tower_1p5mw");
   ModeOptions o;
   o.count = 16;
-  const ModalResult r = compute_modes(assemble(b), 0.0, o);
+  const BeamModalResult r = compute_modes(assemble(b), 0.0, o);
   const auto flap = of_type(r, "flap"), lag = of_type(r, "lag");
   const auto tors = of_type(r, "torsion"), ax = of_type(r, "axial");
   const double bend[] = {6.64, 28.09, 69.48, 130.28, 209.89};
@@ -74,7 +74,7 @@ TEST(GolandWing, UncoupledAndCoupledFrequencies) {
   BeamModel b = bundled("goland_wing");
   ModeOptions o;
   o.count = 3;
-  const ModalResult coupled = compute_modes(assemble(b), 0.0, o);
+  const BeamModalResult coupled = compute_modes(assemble(b), 0.0, o);
   ASSERT_EQ(coupled.modes.size(), 3u);
   EXPECT_NEAR(coupled.modes[0].frequency, 48.2, 0.01 * 48.2);
   EXPECT_NEAR(coupled.modes[1].frequency, 95.7, 0.01 * 95.7);
@@ -82,7 +82,7 @@ TEST(GolandWing, UncoupledAndCoupledFrequencies) {
   // Uncoupled: c.g. on the elastic axis with the same pitch inertia about it (8.64 kg m).
   b.properties.cg_y = PropertyTable::uniform(0.0);
   b.properties.mass_radius_y = PropertyTable::uniform(std::sqrt(8.64 / 35.71));
-  const ModalResult unc = compute_modes(assemble(b), 0.0, o);
+  const BeamModalResult unc = compute_modes(assemble(b), 0.0, o);
   EXPECT_NEAR(of_type(unc, "flap").at(0), 49.5, 0.05);
   EXPECT_NEAR(of_type(unc, "torsion").at(0), 87.1, 0.05);
 }
@@ -124,16 +124,16 @@ TEST(SpinningShaft, GyroscopicSplitMatchesClosedForm) {
   const double omega = 3.0;
   ModeOptions o;
   o.count = 2;
-  const ModalResult r = compute_modes(assemble(b), omega, o);
+  const BeamModalResult r = compute_modes(assemble(b), omega, o);
   ASSERT_EQ(r.modes.size(), 2u);
   EXPECT_NE(r.method.find("quadratic"), std::string::npos);
   EXPECT_NEAR(r.modes[0].frequency, wn - omega, 1e-4 * wn);
   EXPECT_NEAR(r.modes[1].frequency, wn + omega, 1e-4 * wn);
   // Without G the symmetric problem gives sqrt(wn^2 - Omega^2) twice: G matters.
   o.gyroscopic = false;
-  const ModalResult s = compute_modes(assemble(b), omega, o);
+  const BeamModalResult s = compute_modes(assemble(b), omega, o);
   EXPECT_NEAR(s.modes[0].frequency, std::sqrt(wn * wn - omega * omega), 1e-4 * wn);
 }
 
 }  // namespace
-}  // namespace ase::structure
+}  // namespace ase

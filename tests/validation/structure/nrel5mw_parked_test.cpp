@@ -15,7 +15,7 @@
 #include "asekit/structure/turbine.hpp"
 #include "support/test_support.hpp"
 
-namespace ase::structure {
+namespace ase {
 namespace {
 
 TEST(Nrel5mwParked, FullSystemFrequenciesOfTable9_1) {
@@ -139,4 +139,4 @@ TEST(Nrel5mwParked, BadElastoDynInputNamesFileAndKey) {
 }
 
 }  // namespace
-}  // namespace ase::structure
+}  // namespace ase

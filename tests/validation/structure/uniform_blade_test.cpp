@@ -9,7 +9,7 @@
 
 #include "asekit/structure/modal_analysis.hpp"
 
-namespace ase::structure {
+namespace ase {
 namespace {
 
 BeamModel uniform_blade(int elements) {
@@ -28,14 +28,14 @@ BeamModel uniform_blade(int elements) {
   return b;
 }
 
-std::vector<double> freqs_of(const ModalResult& r, const std::string& type) {
+std::vector<double> freqs_of(const BeamModalResult& r, const std::string& type) {
   std::vector<double> f;
   for (const auto& m : r.modes)
     if (m.type == type) f.push_back(m.frequency);
   return f;
 }
 
-ModalResult modes_at(const BeamModel& b, double omega, int count) {
+BeamModalResult modes_at(const BeamModel& b, double omega, int count) {
   ModeOptions o;
   o.count = count;
   return compute_modes(assemble(b), omega, o);
@@ -109,4 +109,4 @@ TEST(UniformBlade, TorsionMatchesClosedFormWithPropellerMoment) {
 }
 
 }  // namespace
-}  // namespace ase::structure
+}  // namespace ase
