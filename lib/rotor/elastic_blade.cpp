@@ -55,7 +55,7 @@ std::shared_ptr<const ElasticBlade> build_elastic_blade(const ElasticBladeSpec& 
   // Modes: the lowest flap and the lowest lag modes of the rotating beam, one basis.
   auto pick = [&](const char* type, int count) -> Matrix {
     if (count == 0) return Matrix(bm.size(), 0);
-    ModeSelection sel;
+    BeamModeSelection sel;
     sel.count = count;
     sel.types = {type};
     const ModalModel mm = make_modal_model(bm, omega, sel);

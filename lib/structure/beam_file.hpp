@@ -15,7 +15,7 @@ namespace ase {
 /// A beam model file with the analysis defaults it may carry (`modes:` block).
 struct BeamFile {
   BeamModel beam;
-  ModeSelection selection;  ///< modes: {count, types, min_frequency, max_frequency}
+  BeamModeSelection selection;  ///< modes: {count, types, min_frequency, max_frequency}
 };
 
 /// True when a YAML/JSON file is a structure model by the one kind rule of io/document.hpp

@@ -33,7 +33,7 @@ void check_symmetric(const SparseMatrix& A, const std::filesystem::path& file) {
 
 ModalModel modal_model_from_matrix_market(const std::filesystem::path& mass,
                                           const std::filesystem::path& stiffness,
-                                          const ModeSelection& select, const ModeOptions& options) {
+                                          const BeamModeSelection& select, const ModeOptions& options) {
   const SparseMatrix M = read_matrix_market(mass);
   const SparseMatrix K = read_matrix_market(stiffness);
   check_symmetric(M, mass);

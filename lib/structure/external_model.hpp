@@ -14,7 +14,7 @@ namespace ase {
 /// Throws InputError on bad files or sizes.
 ModalModel modal_model_from_matrix_market(const std::filesystem::path& mass,
                                           const std::filesystem::path& stiffness,
-                                          const ModeSelection& select,
+                                          const BeamModeSelection& select,
                                           const ModeOptions& options = {});
 
 }  // namespace ase

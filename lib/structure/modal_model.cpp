@@ -11,7 +11,7 @@ namespace ase {
 namespace {
 
 std::vector<BeamMode> select_modes(const SparseMatrix& M, const SparseMatrix& K,
-                               const std::vector<DofKind>& kinds, const ModeSelection& s,
+                               const std::vector<DofKind>& kinds, const BeamModeSelection& s,
                                ModeOptions o, const std::string& who) {
   if (s.count < 1)
     throw InputError(who + ": mode count " + std::to_string(s.count) + "; expected >= 1");
@@ -42,7 +42,7 @@ std::vector<BeamMode> select_modes(const SparseMatrix& M, const SparseMatrix& K,
 }
 
 ModalModel build(const SparseMatrix& M, const SparseMatrix& K, const SparseMatrix& G,
-                 double omega, const std::vector<BeamMode>& modes, const ModeSelection& s,
+                 double omega, const std::vector<BeamMode>& modes, const BeamModeSelection& s,
                  const std::function<double(const Vector&, const BeamMode&)>& scale_of,
                  const std::vector<std::string>& names) {
   const int r = static_cast<int>(modes.size()), n = static_cast<int>(M.rows());
@@ -98,7 +98,7 @@ Matrix ModalModel::shapes_at(double x) const {
   return beam->fields_at(x, shapes);
 }
 
-ModalModel make_modal_model(const BeamMatrices& b, double omega, const ModeSelection& s,
+ModalModel make_modal_model(const BeamMatrices& b, double omega, const BeamModeSelection& s,
                             const ModeOptions& o) {
   std::vector<DofKind> kinds;
   for (const auto& d : b.dofs) kinds.push_back(d.kind);
@@ -161,7 +161,7 @@ ModalModel make_modal_model(const BeamMatrices& b, double omega, const ModeSelec
   return mm;
 }
 
-ModalModel make_modal_model(const SparseMatrix& M, const SparseMatrix& K, const ModeSelection& s,
+ModalModel make_modal_model(const SparseMatrix& M, const SparseMatrix& K, const BeamModeSelection& s,
                             const ModeOptions& o, const std::vector<std::string>& names) {
   if (!names.empty() && static_cast<int>(names.size()) != M.rows())
     throw DimensionError("modal model: " + std::to_string(names.size()) + " DOF names for " +

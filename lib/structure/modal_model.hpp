@@ -27,7 +27,7 @@
 namespace ase {
 
 /// Which modes to keep. Applied in order: type filter, band, then the lowest `count`.
-struct ModeSelection {
+struct BeamModeSelection {
   int count = 10;                 ///< keep at most this many (lowest first)
   double min_frequency = 0;       ///< rad/s, inclusive
   double max_frequency = std::numeric_limits<double>::infinity();  ///< rad/s, inclusive
@@ -54,13 +54,13 @@ struct ModalModel {
 
 /// Builds the modal model at rotor speed omega. Throws InputError when no mode survives the
 /// selection (the message gives the selection and the frequencies found).
-ModalModel make_modal_model(const BeamMatrices& beam, double omega, const ModeSelection& select,
+ModalModel make_modal_model(const BeamMatrices& beam, double omega, const BeamModeSelection& select,
                             const ModeOptions& options = {});
 
 /// Modal reduction of external matrices (Matrix Market import): same selection, DOF names
 /// "dof1".. unless `dof_names` is given; node_shapes is empty.
 ModalModel make_modal_model(const SparseMatrix& M, const SparseMatrix& K,
-                            const ModeSelection& select, const ModeOptions& options = {},
+                            const BeamModeSelection& select, const ModeOptions& options = {},
                             const std::vector<std::string>& dof_names = {});
 
 }  // namespace ase

@@ -79,7 +79,7 @@ StructuralModes structural_modes(const StructuralRun& run) {
                            {"dofs", std::to_string(bm.size())}};
   out.document.tables.push_back(std::move(t));
   if (!run.export_path.empty()) {
-    ModeSelection sel = file.selection;
+    BeamModeSelection sel = file.selection;
     sel.count = o.count;
     const ModalModel mm = make_modal_model(bm, speeds[0], sel, o);
     write_model(AnyModel(mm.model), run.export_path);

@@ -94,7 +94,7 @@ TEST(EigenPaths, SparseAndDenseGiveTheSameModes) {
 
 TEST(ModalModel, GeneralizedMatricesAndShapes) {
   const BeamMatrices bm = assemble(cantilever(10));
-  ModeSelection sel;
+  BeamModeSelection sel;
   sel.count = 3;
   sel.types = {"flap"};
   sel.damping = {0.02};
@@ -115,7 +115,7 @@ TEST(ModalModel, GeneralizedMatricesAndShapes) {
   // Interpolated shape between nodes agrees with the node values at nodes.
   EXPECT_NEAR(mm.shapes_at(bm.node_x[3])(2, 1), mm.node_shapes(6 * 3 + 2, 1), 1e-12);
   EXPECT_EQ(mm.model.dofs[0].name, "mode1");
-  ModeSelection none;
+  BeamModeSelection none;
   none.types = {"axial"};
   none.max_frequency = 1.0;
   EXPECT_THROW(make_modal_model(bm, 0.0, none), InputError);
@@ -263,7 +263,7 @@ TEST(ExternalMatrices, MatrixMarketModalReduction) {
   const auto dir = test::temp_dir();
   write_matrix_market(bm.M, dir / "M.mtx", true);
   write_matrix_market(bm.K0, dir / "K.mtx", true);
-  ModeSelection sel;
+  BeamModeSelection sel;
   sel.count = 5;
   const ModalModel ext = modal_model_from_matrix_market(dir / "M.mtx", dir / "K.mtx", sel);
   const ModalModel own = make_modal_model(bm, 0.0, sel);
