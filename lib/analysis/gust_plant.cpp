@@ -20,30 +20,33 @@ std::string names_of(const SignalList& list) {
 
 bool any_nonzero(const Vector& v) { return v.size() > 0 && v.cwiseAbs().maxCoeff() > 0; }
 
-// x' = A x + g w + g1 w' + g2 w'', y = C x + d w + d1 w' + d2 w''. With
-// z = x - (g1 + A g2) w - g2 w' the plant is z' = A z + (g + A g1 + A^2 g2) w,
-// y = C z + (d + C g1 + C A g2) w + (d1 + C g2) w' + d2 w'': exact when no output keeps a
-// feed-through of w' or w'' (d1 + C g2 = 0, d2 = 0). Otherwise those outputs would contain w'
-// or w'' itself, which has no finite variance in Dryden or von Karman turbulence: the gust then
-// enters through m first-order roll-offs 1/(1 + s/wr) (m = 2 with an acceleration column, else
-// 1; the roll-off of control/gust_shaping.hpp), whose states give w_r, w_r', w_r'' without
-// derivatives of w.
-// `white`: the plant's outputs (all, selected or not, so that the RMS of an output does not
-// depend on the others selected) that keep a feed-through of w' or w''.
-void resolve_gust_derivatives(GustPlant& p, const Vector& g1, const Vector& g2, const Vector& d1,
-                              const Vector& d2, double rolloff, const std::string& white) {
-  if (p.gust_derivatives.empty()) return;
-  const Vector Ag2 = p.A * g2;
-  if (white.empty()) {
-    p.d += p.C * (g1 + Ag2);
-    p.g += p.A * (g1 + Ag2);
-    return;
+}  // namespace
+
+FoldedGust fold_gust_derivatives(const GustColumns& p, double rolloff) {
+  FoldedGust f{p.A, p.C, p.g, p.d, {}, 0.0, {}};
+  if (!p.has_derivatives) return f;
+  // Outputs that keep a feed-through of w' or w'' after the change of variables.
+  std::string white;
+  for (Eigen::Index o = 0; o < p.C.rows(); ++o) {
+    double residual = p.d1(o), scale = 1.0;
+    for (Eigen::Index b = 0; b < p.C.cols(); ++b) {
+      residual += p.C(o, b) * p.g2(b);
+      scale += std::abs(p.C(o, b)) * (1.0 + std::abs(p.g2(b)));
+    }
+    if (std::abs(residual) > 1e-12 * scale || p.d2(o) != 0.0)
+      white += (white.empty() ? "'" : ", '") + p.output_names[static_cast<std::size_t>(o)] + "'";
   }
-  const int m = any_nonzero(g2) || any_nonzero(d2) ? 2 : 1;
+  const Vector Ag2 = p.A * p.g2;
+  if (white.empty()) {
+    f.d += p.C * (p.g1 + Ag2);
+    f.g += p.A * (p.g1 + Ag2);
+    return f;
+  }
+  const int m = any_nonzero(p.g2) || any_nonzero(p.d2) ? 2 : 1;
   double wr = rolloff;
   if (wr <= 0) {
     const double lam =
-        p.num_states() > 0 ? eigen_decomposition(p.A, false).values.cwiseAbs().maxCoeff() : 0.0;
+        p.A.rows() > 0 ? eigen_decomposition(p.A, false).values.cwiseAbs().maxCoeff() : 0.0;
     wr = 10 * std::max(lam, 1.0);
   }
   // Roll-off states r (m), driven by w: r' = Ar r + br w; w_r^(k) = ck r + ek w.
@@ -64,32 +67,29 @@ void resolve_gust_derivatives(GustPlant& p, const Vector& g1, const Vector& g2, 
     c2 << -2 * wr * wr, wr * wr;
     e2 = wr * wr;
   }
-  const int n = p.num_states(), ny = p.num_outputs();
-  Matrix A = Matrix::Zero(n + m, n + m), C(ny, n + m);
-  A.topLeftCorner(n, n) = p.A;
-  A.topRightCorner(n, m) = p.g * c0 + g1 * c1 + g2 * c2;
-  A.bottomRightCorner(m, m) = Ar;
-  Vector g(n + m);
-  g.head(n) = g1 * e1 + g2 * e2;
-  g.tail(m) = br;
-  C.leftCols(n) = p.C;
-  C.rightCols(m) = p.d * c0 + d1 * c1 + d2 * c2;
-  p.d = d1 * e1 + d2 * e2;
-  p.A = A;
-  p.g = g;
-  p.C = C;
-  for (int k = 0; k < m; ++k) p.state_names.push_back("gust_rolloff.x" + std::to_string(k + 1));
-  p.rolloff = wr;
+  const auto n = p.A.rows(), ny = p.C.rows();
+  f.A = Matrix::Zero(n + m, n + m);
+  f.A.topLeftCorner(n, n) = p.A;
+  f.A.topRightCorner(n, m) = p.g * c0 + p.g1 * c1 + p.g2 * c2;
+  f.A.bottomRightCorner(m, m) = Ar;
+  f.g.resize(n + m);
+  f.g.head(n) = p.g1 * e1 + p.g2 * e2;
+  f.g.tail(m) = br;
+  f.C.resize(ny, n + m);
+  f.C.leftCols(n) = p.C;
+  f.C.rightCols(m) = p.d * c0 + p.d1 * c1 + p.d2 * c2;
+  f.d = p.d1 * e1 + p.d2 * e2;
+  for (int k = 0; k < m; ++k) f.rolloff_states.push_back("gust_rolloff.x" + std::to_string(k + 1));
+  f.rolloff = wr;
   std::ostringstream os;
   os << "outputs " << white << " of the plant feed through the gust "
      << (m == 2 ? "acceleration" : "rate") << " of '" << p.gust_input
      << "' (no finite RMS in Dryden or von Karman turbulence): the gust enters through "
      << (m == 2 ? "two roll-offs, 1/(1 + s/wr)^2" : "a roll-off 1/(1 + s/wr)") << ", wr = " << wr
      << " rad/s";
-  p.warnings.push_back(os.str());
+  f.warning = os.str();
+  return f;
 }
-
-}  // namespace
 
 GustPlant extract_gust_plant(const StateSpace& sys, const GustPlantOptions& options) {
   GustPlant p;
@@ -162,9 +162,7 @@ GustPlant extract_gust_plant(const StateSpace& sys, const GustPlantOptions& opti
   const int n = static_cast<int>(keep.size()), ny = static_cast<int>(outs.size());
   p.A.resize(n, n);
   p.g.resize(n);
-  p.C.resize(ny, n);
-  p.d.resize(ny);
-  Vector g1(n), g2(n), d1(ny), d2(ny);
+  Vector g1(n), g2(n);
   for (int a = 0; a < n; ++a) {
     p.g(a) = g_full(keep[static_cast<std::size_t>(a)]);
     g1(a) = g1_full(keep[static_cast<std::size_t>(a)]);
@@ -174,29 +172,37 @@ GustPlant extract_gust_plant(const StateSpace& sys, const GustPlantOptions& opti
     for (int b = 0; b < n; ++b)
       p.A(a, b) = sys.A()(keep[static_cast<std::size_t>(a)], keep[static_cast<std::size_t>(b)]);
   }
+  // Fold the gust derivatives over every output (row-wise, so selecting rows afterwards is the
+  // same as folding the selected ones), then select.
+  GustColumns cols;
+  cols.A = p.A;
+  cols.g = p.g;
+  cols.g1 = g1;
+  cols.g2 = g2;
+  cols.gust_input = p.gust_input;
+  cols.has_derivatives = !p.gust_derivatives.empty();
+  cols.C.resize(sys.num_outputs(), n);
+  for (int o = 0; o < sys.num_outputs(); ++o)
+    for (int b = 0; b < n; ++b) cols.C(o, b) = sys.C()(o, keep[static_cast<std::size_t>(b)]);
+  cols.d = d_full;
+  cols.d1 = d1_full;
+  cols.d2 = d2_full;
+  for (const auto& s : sys.outputs()) cols.output_names.push_back(s.name);
+  FoldedGust f = fold_gust_derivatives(cols, options.rolloff);
+  p.A = std::move(f.A);
+  p.g = std::move(f.g);
+  p.C.resize(ny, p.A.cols());
+  p.d.resize(ny);
   for (int r = 0; r < ny; ++r) {
     const int o = outs[static_cast<std::size_t>(r)];
-    p.d(r) = d_full(o);
-    d1(r) = d1_full(o);
-    d2(r) = d2_full(o);
+    p.C.row(r) = f.C.row(o);
+    p.d(r) = f.d(o);
     p.output_names.push_back(sys.outputs()[static_cast<std::size_t>(o)].name);
     p.output_units.push_back(sys.outputs()[static_cast<std::size_t>(o)].unit);
-    for (int b = 0; b < n; ++b) p.C(r, b) = sys.C()(o, keep[static_cast<std::size_t>(b)]);
   }
-  std::string white;
-  if (!p.gust_derivatives.empty())
-    for (int o = 0; o < sys.num_outputs(); ++o) {
-      double residual = d1_full(o), scale = 1.0;
-      for (int b = 0; b < n; ++b) {
-        const double c = sys.C()(o, keep[static_cast<std::size_t>(b)]);
-        residual += c * g2(b);
-        scale += std::abs(c) * (1.0 + std::abs(g2(b)));
-      }
-      if (std::abs(residual) > 1e-12 * scale || d2_full(o) != 0.0)
-        white +=
-            (white.empty() ? "'" : ", '") + sys.outputs()[static_cast<std::size_t>(o)].name + "'";
-    }
-  resolve_gust_derivatives(p, g1, g2, d1, d2, options.rolloff, white);
+  p.state_names.insert(p.state_names.end(), f.rolloff_states.begin(), f.rolloff_states.end());
+  p.rolloff = f.rolloff;
+  if (!f.warning.empty()) p.warnings.push_back(f.warning);
   // A removed state that still drives a kept one changes the dynamics: say so.
   for (int i : drop) {
     double coupling = 0;

@@ -21,8 +21,7 @@ struct GustPlantOptions {
   /// and columns of A, rows of g and columns of C are dropped. Empty removes none.
   std::string exclude_states;
   /// Roll-off frequency wr (rad/s) of the gust when an output feeds through the gust's rate or
-  /// acceleration (extract_gust_plant()); 0: 10 x max(1, largest |eigenvalue| of A), the
-  /// default of control/gust_shaping.hpp.
+  /// acceleration (fold_gust_derivatives()); 0: 10 x max(1, largest |eigenvalue| of A).
   double rolloff = 0.0;
   /// Refuse plants with an eigenvalue with Re >= -stability_margin (1/s).
   double stability_margin = 0.0;
@@ -46,18 +45,48 @@ struct GustPlant {
   int num_states() const { return static_cast<int>(A.rows()); }
 };
 
+/// A plant driven by a gust velocity w and its derivatives:
+/// x' = A x + g w + g1 w' + g2 w'', y = C x + d w + d1 w' + d2 w'' (every output of the plant).
+/// Absent derivative columns are zero vectors.
+struct GustColumns {
+  Matrix A, C;
+  Vector g, g1, g2, d, d1, d2;
+  std::vector<std::string> output_names;
+  std::string gust_input;        ///< for the warning
+  bool has_derivatives = false;  ///< the plant has a `<gust>_rate` or `<gust>_accel` column
+};
+
+/// The same plant driven by w alone: z' = A z + g w, y = C z + d w, where A and C may have
+/// gained roll-off states (appended after the plant's).
+struct FoldedGust {
+  Matrix A, C;
+  Vector g, d;
+  std::vector<std::string> rolloff_states;  ///< `gust_rolloff.x1..`; empty when exact
+  double rolloff = 0.0;                     ///< wr (rad/s) of those states, 0 when exact
+  std::string warning;                      ///< says why roll-offs were needed
+};
+
+/// The one rule for a gust's derivatives, used by extract_gust_plant() (ase-gust) and by
+/// shape_gust() (ase-tune): with z = x - (g1 + A g2) w - g2 w' the plant is
+/// z' = A z + (g + A g1 + A^2 g2) w, y = C z + (d + C g1 + C A g2) w + (d1 + C g2) w' + d2 w''.
+/// Exact (same transfer function from w to y) when no output keeps a feed-through of w' or w''
+/// (d1 + C g2 = 0 and d2 = 0: displacements, loads by modal displacement). An output that does
+/// (a modal velocity or acceleration, a load by force summation) would contain w' or w''
+/// itself, which has no finite variance in Dryden or von Karman turbulence; the gust then
+/// enters through one (rate only) or two (acceleration) first-order roll-offs 1/(1 + s/wr),
+/// whose states give w_r, w_r', w_r'' without derivatives of w, and `warning` says so.
+/// `rolloff` <= 0 chooses wr = 10 max(1, largest |eigenvalue| of A), which leaves the spectrum
+/// unchanged below wr. Control-input columns B and D of the plant are unchanged by the fold
+/// (the roll-off states get zero rows of B).
+/// Cost: O(n^2 ny); with a roll-off and rolloff <= 0, one eigenvalue computation.
+FoldedGust fold_gust_derivatives(const GustColumns& plant, double rolloff);
+
 /// Cuts the gust plant out of `sys` without checking stability.
 /// Gust derivatives: when the list holding the gust input (disturbances, else control inputs)
 /// also has `<gust>_rate` and/or `<gust>_accel` (aeroelastic plants: w_g' and w_g''), those
-/// columns are part of the gust, not dropped. With z = x - (g1 + A g2) w - g2 w' the plant
-/// x' = A x + g w + g1 w' + g2 w'' becomes z' = A z + (g + A g1 + A^2 g2) w, and an output
-/// y = C x + d w gets d + C (g1 + A g2): exact (same transfer function from w to y) when no
-/// output of the plant, selected or not, keeps a feed-through of w' or w'' (d1 + C g2 = 0 and
-/// d2 = 0: displacements, loads by modal displacement). An output that does (a modal velocity
-/// or acceleration, a load by force summation) would contain w' or w'' itself, which has no
-/// finite variance in Dryden or von Karman turbulence; the gust then enters through one (rate
-/// only) or two (acceleration) first-order roll-offs 1/(1 + s/wr), states `gust_rolloff.x1..`
-/// appended, as in control/gust_shaping.hpp, and a warning says so. With no gust input named,
+/// columns are part of the gust, not dropped: they are folded by fold_gust_derivatives() over
+/// every output of the plant, selected or not (so that the RMS of an output does not depend on
+/// the others selected), after the excluded states are removed. With no gust input named,
 /// the only disturbance that is not the rate or acceleration of another is taken.
 /// Cost: O(n^2 ny); with the roll-off and options.rolloff = 0, one eigenvalue computation.
 /// @throws SignalError for unknown names (with close matches); InputError when the gust input

@@ -1,5 +1,6 @@
 // Turbulence-shaped plants: the H2 variance of the shaped plant equals the integral of the
 // output PSD under the Dryden spectrum (docs/gust.md conventions: one-sided, per rad/s).
+#include "asekit/analysis/gust_plant.hpp"
 #include "asekit/control/gust_shaping.hpp"
 #include "asekit/control/h2_cost.hpp"
 #include "asekit/core/error.hpp"
@@ -7,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <complex>
 #include <numbers>
 
 namespace {
@@ -64,6 +66,61 @@ TEST(GustShaping, DrydenVarianceOfGustAndOfFirstOrderResponse) {
   }
   const double integral = sum * (std::numbers::pi / 2) / n;
   EXPECT_NEAR(variance(s, 0), integral, 1e-6 * integral);
+}
+
+// A damped mode q'' = -9 q - 0.6 q' + 2 w + 0.7 w' + 0.05 w'' with the gust's rate and
+// acceleration as disturbances, output q (exact fold) or q' (feeds through w': roll-offs).
+StateSpace mode_with_gust_derivatives(bool velocity_output) {
+  Matrix A(2, 2), B = Matrix::Zero(2, 0), G(2, 3), C(1, 2), D = Matrix::Zero(1, 0),
+                  H = Matrix::Zero(1, 3);
+  A << 0, 1, -9.0, -0.6;
+  G << 0, 0, 0, 2.0, 0.7, 0.05;
+  C << (velocity_output ? 0 : 1), (velocity_output ? 1 : 0);
+  SignalList x(2), w(3), y(1);
+  x[0].name = "q";
+  x[1].name = "qdot";
+  w[0].name = "gust";
+  w[1].name = "gust_rate";
+  w[2].name = "gust_accel";
+  y[0].name = velocity_output ? "qdot_out" : "q_out";
+  OperatingPoint op;
+  op.set("V", 60.0, "m/s");
+  return StateSpace(A, B, G, C, D, H, x, {}, w, y, op);
+}
+
+std::complex<double> transfer(const Matrix& A, const Matrix& b, const Matrix& c, double d,
+                              double omega) {
+  const auto n = A.rows();
+  const Eigen::MatrixXcd r =
+      (std::complex<double>(0, omega) * Eigen::MatrixXcd::Identity(n, n) -
+       A.cast<std::complex<double>>())
+          .inverse();
+  return (c.cast<std::complex<double>>() * r * b.cast<std::complex<double>>())(0, 0) + d;
+}
+
+TEST(GustShaping, FoldsGustDerivativesByTheRuleOfTheGustPlant) {
+  // Before, ase-tune cascaded its own roll-off with the filter and ase-gust another with the
+  // plant; now both fold the derivatives by fold_gust_derivatives, so the shaped transfer
+  // function from white noise to y is the filter's times ase-gust's gust plant's.
+  for (bool velocity_output : {false, true}) {
+    const StateSpace plant = mode_with_gust_derivatives(velocity_output);
+    GustShaping g;
+    g.turbulence.kind = SpectrumKind::dryden;
+    g.turbulence.scale_length = 300.0;
+    const StateSpace s = shape_gust(plant, g);
+    const GustPlant gp = extract_gust_plant(plant, GustPlantOptions{});
+    EXPECT_EQ(s.num_states(), gp.num_states() + 2) << velocity_output;  // + Dryden order 2
+    EXPECT_EQ(gp.rolloff > 0, velocity_output);
+    Turbulence t = g.turbulence;
+    t.velocity = 60.0;
+    const ShapingFilter f = shaping_filter(t, 3);
+    for (double omega : {0.05, 0.5, 3.0, 20.0, 200.0}) {
+      const auto want = transfer(f.A, f.B, f.C, 0.0, omega) *
+                        transfer(gp.A, gp.g, gp.C, gp.d(0), omega);
+      const auto got = transfer(s.A(), s.G(), s.C(), s.H()(0, 0), omega);
+      EXPECT_NEAR(std::abs(got - want), 0.0, 1e-10 * std::abs(want)) << omega;
+    }
+  }
 }
 
 TEST(GustShaping, VelocityFromOperatingPointOrGiven) {
