@@ -1,7 +1,8 @@
 #pragma once
 /// @file
-/// Aeroelastic model files (YAML, `kind: aeroelastic`, docs/aeroelastic.md): a structural beam
-/// model, the strip-theory settings that give its GAF table, and the rational-fit settings.
+/// Aeroelastic model files (YAML, `kind: aeroelastic`, docs/aeroelastic.md) built into what an
+/// analysis needs: the modal structure, its GAF table and rational fit, and the plant's
+/// channels. Reading (aeroelastic_spec.hpp) and building are separate steps.
 
 #include <filesystem>
 #include <string>
@@ -10,6 +11,7 @@
 #include "asekit/aero/gaf_table.hpp"
 #include "asekit/aero/rational_fit.hpp"
 #include "asekit/aeroelastic/aeroelastic_model.hpp"
+#include "asekit/aeroelastic/aeroelastic_spec.hpp"
 #include "asekit/aeroelastic/control_loops.hpp"
 #include "asekit/aeroelastic/plant_channels.hpp"
 
@@ -45,7 +47,16 @@ StateSpace build_aeroelastic_plant(const AeroelasticSetup& setup, const FlightCo
 /// True when the YAML/JSON file's top level has `kind: aeroelastic`.
 bool is_aeroelastic_file(const std::filesystem::path& path);
 
-/// Reads the file, builds the beam's modes, the strip-theory GAF table and the fit.
+/// Builds what a specification names (aeroelastic_spec.hpp): reads the files it refers to (beam
+/// model, GAF source, Nastran deck and mode shapes), computes the structure's modes, the GAF
+/// table (strip theory, the GAF source at the Mach number, or the doublet lattice) and its
+/// rational fit, and checks what needs them (GAF and structure mode counts, actuator surfaces
+/// against the GAF's control columns, row outputs one per mode, fit weights one per k).
+/// Cost: the beam's modal analysis, strip theory or the doublet lattice, and the fit.
+/// @throws InputError with file, line and key of the specification's source.
+AeroelasticSetup build_aeroelastic_setup(const AeroelasticSpec& spec);
+
+/// read_aeroelastic_spec() then build_aeroelastic_setup().
 /// @throws InputError with file, line and key.
 AeroelasticSetup read_aeroelastic_file(const std::filesystem::path& path);
 

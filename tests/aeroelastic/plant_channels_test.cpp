@@ -397,3 +397,57 @@ TEST(ModelFileKeys, CountsAreCheckedIntegers) {
 
 }  // namespace
 }  // namespace ase
+
+namespace ase {
+namespace {
+
+// Reading and building are separate steps: the reader opens no other file, so a missing beam
+// model is the builder's error (naming the beam file), and a specification edited between the
+// steps builds what it says.
+TEST(AeroelasticSpec, ReaderOpensNoOtherFileAndAnEditedSpecBuilds) {
+  const std::string text =
+      "kind: aeroelastic\nstructure: {file: no_such_beam.yaml, modes: 2}\n"
+      "aero:\n  strip_theory: {semichord: 1.0, axis: 0.0}\n  k: [0, 0.5, 1.0]\n"
+      "fit: {method: roger, lags: [0.2]}\n";
+  const AeroelasticSpec spec = read_aeroelastic_spec(write_model("missing_beam.yaml", text));
+  EXPECT_EQ(spec.structure_source, StructureSource::beam_file);
+  EXPECT_EQ(spec.beam_file.filename(), "no_such_beam.yaml");
+  EXPECT_EQ(spec.beam_modes, 2);
+  EXPECT_EQ(spec.k, (std::vector<double>{0.0, 0.5, 1.0}));
+  try {
+    (void)build_aeroelastic_setup(spec);
+    ADD_FAILURE() << "a missing beam file must be an InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("no_such_beam.yaml"), std::string::npos) << e.what();
+  }
+
+  AeroelasticSpec section =
+      read_aeroelastic_spec(test::source_dir() / "models/typical_section/aeroelastic.yaml");
+  EXPECT_EQ(section.structure_source, StructureSource::typical_section);
+  const AeroelasticSetup as_read = build_aeroelastic_setup(section);
+  section.k = {0.0, 0.1, 0.3, 0.6, 1.0, 1.5};
+  section.fit.frequency_weights.clear();
+  const AeroelasticSetup edited = build_aeroelastic_setup(section);
+  EXPECT_EQ(edited.gaf.k, section.k);
+  EXPECT_EQ(as_read.structure.M, edited.structure.M);
+  EXPECT_NE(as_read.gaf.k, edited.gaf.k);
+}
+
+// A check that needs the built GAF table still names the key of the file.
+TEST(AeroelasticSpec, ActuatorOfAnUnknownSurfaceNamesItsKey) {
+  const std::string text = jet_transport_modal("actuators:\n  rudder: {numerator: [1], "
+                                               "denominator: [0.01, 0.2, 1]}\n");
+  const AeroelasticSpec spec = read_aeroelastic_spec(write_model("rudder.yaml", text));
+  ASSERT_EQ(spec.actuators.size(), 1u);
+  try {
+    (void)build_aeroelastic_setup(spec);
+    ADD_FAILURE() << "an unknown surface must be an InputError";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("rudder.yaml:"), std::string::npos) << m;
+    EXPECT_NE(m.find("/actuators/rudder"), std::string::npos) << m;
+  }
+}
+
+}  // namespace
+}  // namespace ase

@@ -1,0 +1,372 @@
+#include "asekit/aeroelastic/aeroelastic_spec.hpp"
+
+#include <numbers>
+
+#include "asekit/aero/detail/document_reader.hpp"
+
+namespace ase {
+
+namespace {
+
+/// One control-loop element in asekit's controller vocabulary (control/controller_element.hpp):
+/// `kind` plus that kind's parameters (k optional, 1 by default; the others required), `tf`
+/// with numerator and denominator, `state_space` with A, B, C, D. The spellings of earlier
+/// releases (lead_lag zero/pole, notch zeta_zero/zeta_pole, gain `gain`, `ss`) are errors that
+/// say how to convert, so an old file cannot silently mean something else.
+ControllerElement read_loop_element(const detail::Reader& r, const std::string& q) {
+  const Node e = r.at(q);
+  if (!e.is_mapping()) e.fail_expected("a mapping {kind, parameters}");
+  const std::string kind = e["kind"].text();
+  const std::string where = "element";
+  if (kind == "tf") {
+    e.keys({"kind", "numerator", "denominator"});
+    return transfer_function_element(r.numbers(q + "/numerator"), r.numbers(q + "/denominator"),
+                                     where);
+  }
+  if (kind == "state_space" || kind == "ss") {
+    if (kind == "ss")
+      e["kind"].fail("'ss'", "'state_space' (asekit's controller vocabulary, as ase-tune writes)");
+    e.keys({"kind", "A", "B", "C", "D"});
+    const auto nx = static_cast<Eigen::Index>(e["A"].size());
+    const Node b = e["B"], c = e["C"];
+    const auto nu = static_cast<Eigen::Index>(nx > 0 ? b[std::size_t{0}].size()
+                                                     : e["D"][std::size_t{0}].size());
+    const auto ny = static_cast<Eigen::Index>(nx > 0 ? c.size() : e["D"].size());
+    return state_space_element(r.matrix(q + "/A", nx, nx), r.matrix(q + "/B", nx, nu),
+                               r.matrix(q + "/C", ny, nx), r.matrix(q + "/D", ny, nu), where);
+  }
+  ElementKind k{};
+  try {
+    k = element_kind_from_string(kind);
+  } catch (const InputError&) {
+    e["kind"].fail_expected(
+        "an element kind: gain, lead_lag, washout, first_order, notch, second_order, "
+        "state_space or tf");
+  }
+  const std::vector<std::string> names = element_parameter_names(k);
+  const char* hint = nullptr;
+  if (k == ElementKind::lead_lag && (e.has("zero") || e.has("pole")))
+    hint = "lead_lag is k (T1 s + 1) / (T2 s + 1) with T1, T2 in s; the earlier "
+           "(s/zero + 1)/(s/pole + 1) is k = 1, T1 = 1/zero, T2 = 1/pole";
+  else if (k == ElementKind::notch && (e.has("zeta_zero") || e.has("zeta_pole")))
+    hint = "notch takes omega (rad/s), zeta_z and zeta_p (zeta_zero and zeta_pole renamed)";
+  else if (e.has("gain"))
+    hint = "the gain of an element is `k` (asekit's controller vocabulary, as ase-tune writes)";
+  else if (k == ElementKind::first_order && e.has("pole"))
+    hint = "first_order is k / (tau s + 1) with tau in s; the earlier pole/(s + pole) is "
+           "k = 1, tau = 1/pole";
+  if (hint) e.fail(hint);
+  std::vector<std::string> allowed{"kind"};
+  allowed.insert(allowed.end(), names.begin(), names.end());
+  e.keys(allowed);
+  std::vector<double> theta;
+  for (const auto& n : names)
+    theta.push_back(n == "k" ? r.number_or(q + "/k", 1.0) : r.number(q + "/" + n));
+  try {
+    return loop_element(k, theta, where);
+  } catch (const InputError& err) {
+    r.fail(q, err.what());
+  }
+}
+
+/// `actuators` (a mapping surface -> {numerator, denominator}; the surfaces are checked against
+/// the GAF table by the builder) and `control_loops`.
+void read_channels(const detail::Reader& r, AeroelasticSpec& s) {
+  if (r.has("/actuators")) {
+    const Node a = r.at("/actuators");
+    if (!a.is_mapping()) a.fail_expected("a mapping surface -> {numerator, denominator}");
+    for (const auto& [surface, spec_node] : a.entries()) {
+      const std::string p = "/actuators/" + surface;
+      spec_node.keys({"numerator", "denominator"});
+      ActuatorSpec spec{surface, r.numbers(p + "/numerator"), r.numbers(p + "/denominator")};
+      try {
+        (void)actuator_model(spec);  // validates the transfer function
+      } catch (const InputError& e) {
+        r.fail(p, e.what());
+      }
+      s.actuators.push_back(spec);
+    }
+  }
+  if (r.has("/control_loops")) {
+    if (!r.at("/control_loops").is_list())
+      r.at("/control_loops").fail_expected("a list of {name, from, to, elements}");
+    for (std::size_t i = 0; i < r.at("/control_loops").size(); ++i) {
+      const std::string p = "/control_loops/" + std::to_string(i);
+      r.keys(p, {"name", "from", "to", "elements"});
+      // `from` and `to` name one signal or a list of signals (a MIMO loop).
+      auto signal_names = [&](const std::string& key) {
+        return r.at(p + key).is_list() ? r.names(p + key)
+                                       : std::vector<std::string>{r.text(p + key)};
+      };
+      ControlLoop loop{r.text(p + "/name"), signal_names("/from"), signal_names("/to"), {}};
+      const Node el = r.at(p + "/elements");
+      if (!el.is_list() || el.size() == 0) el.fail_expected("a non-empty list of elements");
+      for (std::size_t j = 0; j < el.size(); ++j)
+        loop.elements.push_back(read_loop_element(r, p + "/elements/" + std::to_string(j)));
+      try {
+        (void)control_loop_model(loop);  // the widths of the chain
+      } catch (const InputError& err) {
+        r.fail(p, err.what());
+      }
+      s.loops.push_back(std::move(loop));
+    }
+  }
+  for (const char* list : {"/outputs/sensors", "/outputs/loads"})
+    if (r.has(list) && !r.at(list).is_list()) r.at(list).fail_expected("a list of {name, y, ...}");
+}
+
+/// `structure: modal:` {file: CSV with columns generalized_mass and radians_per_s (a Nastran
+/// modes table), or mass: [...] and frequencies: [...] (rad/s) or frequencies_hz: [...]}, or
+/// the coupled matrices.
+void read_modal_structure(const detail::Reader& r, AeroelasticSpec& s) {
+  const std::string p = "/structure/modal";
+  r.keys(p, {"unit", "mass_matrix", "stiffness_matrix", "damping_matrix", "file", "mass",
+             "frequencies", "frequencies_hz"});
+  ModalStructureSpec& m = s.modal;
+  m.unit = r.has(p + "/unit") ? r.text(p + "/unit") : "";
+  if (r.has(p + "/mass_matrix")) {
+    // Coupled generalized matrices (e.g. an FE model reduced to a few non-normal coordinates).
+    const auto n = static_cast<Eigen::Index>(r.at(p + "/mass_matrix").size());
+    if (n < 1) r.fail(p + "/mass_matrix", "expected a square matrix (list of rows)");
+    m.mass_matrix = r.matrix(p + "/mass_matrix", n, n);
+    m.stiffness_matrix = r.matrix(p + "/stiffness_matrix", n, n);
+    m.damping_matrix =
+        r.has(p + "/damping_matrix") ? r.matrix(p + "/damping_matrix", n, n) : Matrix::Zero(n, n);
+    return;
+  }
+  if (r.has(p + "/file")) {
+    m.table = s.path.parent_path() / r.text(p + "/file");
+    return;
+  }
+  m.mass = r.numbers(p + "/mass");
+  if (r.has(p + "/frequencies_hz")) {
+    for (double f : r.numbers(p + "/frequencies_hz"))
+      m.frequencies.push_back(2.0 * std::numbers::pi * f);
+  } else {
+    m.frequencies = r.numbers(p + "/frequencies");
+  }
+}
+
+/// `structure: typical_section:`, with the mass from `mass` (kg/m) or `mass_ratio`
+/// mu = m / (pi rho b^2) at the file's density.
+void read_typical_section(const detail::Reader& r, AeroelasticSpec& s) {
+  const std::string p = "/structure/typical_section";
+  r.keys(p, {"static_unbalance", "radius_of_gyration", "mass", "mass_ratio", "pitch_frequency",
+             "pitch_frequency_hz", "plunge_frequency", "frequency_ratio"});
+  TypicalSectionSpec& t = s.section;
+  const double b = s.strips.semichord;
+  t.static_unbalance = r.number(p + "/static_unbalance");
+  t.radius_of_gyration = r.number(p + "/radius_of_gyration");
+  if (!(t.radius_of_gyration > 0.0))
+    r.fail(p + "/radius_of_gyration", "expected r_alpha > 0 (semichords)");
+  if (r.has(p + "/mass") == r.has(p + "/mass_ratio"))
+    r.fail(p, "give one of `mass` (per unit span) and `mass_ratio` (m / (pi rho b^2))");
+  t.mass = r.has(p + "/mass") ? r.number(p + "/mass")
+                              : r.number(p + "/mass_ratio") * std::numbers::pi * s.density * b * b;
+  if (!(t.mass > 0.0)) r.fail(p, "found mass " + format_double(t.mass) + ", expected > 0");
+  t.pitch_frequency = r.has(p + "/pitch_frequency_hz")
+                          ? 2.0 * std::numbers::pi * r.number(p + "/pitch_frequency_hz")
+                          : r.number(p + "/pitch_frequency");
+  if (r.has(p + "/plunge_frequency") == r.has(p + "/frequency_ratio"))
+    r.fail(p, "give one of `plunge_frequency` (rad/s) and `frequency_ratio` (omega_h/omega_a)");
+  t.plunge_frequency = r.has(p + "/plunge_frequency")
+                           ? r.number(p + "/plunge_frequency")
+                           : r.number(p + "/frequency_ratio") * t.pitch_frequency;
+  if (!(t.pitch_frequency > 0.0) || !(t.plunge_frequency >= 0.0))
+    r.fail(p, "found omega_a " + format_double(t.pitch_frequency) + ", omega_h " +
+                  format_double(t.plunge_frequency) +
+                  " rad/s; expected omega_a > 0, omega_h >= 0");
+}
+
+/// Sensor and load outputs as rows over the modal coordinates (models without mode shapes):
+/// sensors {name, row: [phi_1..phi_n], unit}, loads {name, row: [S_1..S_n], unit}. The row
+/// lengths are checked by the builder, which knows the number of modes.
+void read_row_outputs(const detail::Reader& r, AeroelasticSpec& s) {
+  const auto row_of = [&](const std::string& p) {
+    if (r.has(p + "/y") || r.has(p + "/x"))
+      r.fail(p,
+             "`y`/`x` stations need a beam structure (structure: file:); give `row:`, the "
+             "coefficient of each modal coordinate");
+    return r.numbers(p + "/row");
+  };
+  if (r.has("/outputs/sensors"))
+    for (std::size_t i = 0; i < r.at("/outputs/sensors").size(); ++i) {
+      const std::string p = "/outputs/sensors/" + std::to_string(i);
+      r.keys(p, {"name", "row", "unit", "y", "x"});  // y, x: the message of row_of
+      const std::vector<double> row = row_of(p);
+      s.sensor_rows.push_back(
+          {r.text(p + "/name"), row, r.has(p + "/unit") ? r.text(p + "/unit") : "", p});
+    }
+  if (r.has("/outputs/loads"))
+    for (std::size_t i = 0; i < r.at("/outputs/loads").size(); ++i) {
+      const std::string p = "/outputs/loads/" + std::to_string(i);
+      r.keys(p, {"name", "row", "unit", "method", "y"});  // y: the message of row_of
+      if (r.has(p + "/method") && r.text(p + "/method") != "modal_displacement")
+        r.fail(p + "/method", "found `" + r.text(p + "/method") +
+                                  "`, expected modal_displacement (force summation needs a beam "
+                                  "structure)");
+      const std::vector<double> row = row_of(p);
+      s.load_rows.push_back({r.text(p + "/name"), row, r.text(p + "/unit"), p});
+    }
+}
+
+/// Sensors at span and chord stations and load stations of a beam structure.
+void read_station_outputs(const detail::Reader& r, AeroelasticSpec& s) {
+  if (r.has("/outputs/sensors"))
+    for (std::size_t i = 0; i < r.at("/outputs/sensors").size(); ++i) {
+      const std::string p = "/outputs/sensors/" + std::to_string(i);
+      r.keys(p, {"name", "y", "x", "row"});  // row: the message below
+      if (r.has(p + "/row"))
+        r.fail(p + "/row",
+               "a beam model's sensors are given by `y` and `x` (rows are for "
+               "modal-data and typical-section structures)");
+      s.sensor_points.push_back(
+          {r.text(p + "/name"), r.number(p + "/y"), r.number_or(p + "/x", 0.0), ""});
+    }
+  if (r.has("/outputs/loads"))
+    for (std::size_t i = 0; i < r.at("/outputs/loads").size(); ++i) {
+      const std::string p = "/outputs/loads/" + std::to_string(i);
+      r.keys(p, {"name", "y", "method"});
+      LoadStation l{r.text(p + "/name"), r.number(p + "/y"), LoadMethod::force_summation};
+      try {
+        if (r.has(p + "/method")) l.method = load_method_from_string(r.text(p + "/method"));
+      } catch (const InputError& e) {
+        r.fail(p + "/method", e.what());
+      }
+      s.load_stations.push_back(l);
+    }
+}
+
+void read_damping(const detail::Reader& r, AeroelasticSpec& s) {
+  if (!r.has("/structure/damping")) return;
+  const std::string kind = r.text("/structure/damping/kind");
+  if (kind == "viscous")
+    s.damping_kind = DampingKind::viscous;
+  else if (kind == "structural")
+    s.damping_kind = DampingKind::structural;
+  else if (kind == "none")
+    s.damping_kind = DampingKind::none;
+  else
+    r.fail("/structure/damping/kind", "found '" + kind + "', expected viscous | structural | none");
+  s.damping_values = r.numbers("/structure/damping/values");
+}
+
+void read_fit(const detail::Reader& r, FitOptions& fo) {
+  if (r.has("/fit/method"))
+    fo.method = r.at("/fit/method")
+                    .choice<FitMethod>({{"roger", FitMethod::roger},
+                                        {"minstate", FitMethod::minimum_state},
+                                        {"minimum_state", FitMethod::minimum_state}});
+  if (r.has("/fit/lags")) fo.lags = r.numbers("/fit/lags");
+  fo.num_lags = r.integer_or("/fit/num_lags", fo.num_lags, 0, 100);
+  if (r.has("/fit/lag_rule")) {
+    const std::string rule = r.text("/fit/lag_rule");
+    if (rule == "karpel")
+      fo.lag_rule = FitOptions::LagRule::karpel;
+    else if (rule != "roger")
+      r.fail("/fit/lag_rule", "found '" + rule + "', expected roger | karpel");
+  }
+  if (r.has("/fit/gust_lags")) fo.gust_lags = r.numbers("/fit/gust_lags");
+  if (r.has("/fit/a2")) fo.use_a2 = r.flag("/fit/a2");
+  if (r.has("/fit/exact_at_k")) fo.exact_at_k = r.number("/fit/exact_at_k");
+  if (r.has("/fit/frequency_weights")) {
+    fo.frequency_weights = r.numbers("/fit/frequency_weights");
+    for (double v : fo.frequency_weights)
+      if (!(v >= 0.0)) r.fail("/fit/frequency_weights", "expected weights >= 0");
+  }
+}
+
+}  // namespace
+
+AeroelasticSpec read_aeroelastic_spec(const std::filesystem::path& path) {
+  const detail::Reader r{Document::load(path)};
+  r.doc.require_kind("aeroelastic", "an aeroelastic model file");
+  r.keys("/", {"asekit", "kind", "name", "units", "density", "structure", "aero", "fit",
+               "actuators", "outputs", "control_loops"});
+  r.keys("/structure", {"file", "modes", "modal", "typical_section", "damping"});
+  r.keys("/structure/damping", {"kind", "values"});
+  r.keys("/aero", {"gaf", "mach", "strip_theory", "k", "dlm", "modes"});
+  r.keys("/aero/strip_theory", {"semichord", "axis", "hinge", "gust", "strips", "flap"});
+  r.keys("/fit", {"method", "lags", "num_lags", "lag_rule", "gust_lags", "a2", "exact_at_k",
+                  "frequency_weights"});
+  AeroelasticSpec s{r.doc};
+  s.path = path;
+  const std::filesystem::path dir = path.parent_path();
+  s.name = r.has("/name") ? r.text("/name") : path.stem().string();
+  if (r.has("/units") && !UnitSystem::from_name(r.text("/units"), s.units))
+    r.fail("/units", "found `" + r.text("/units") + "`, expected SI, in-lbf-s or ft-lbf-s");
+  s.density = r.number_or("/density", 1.225);
+  if (!(s.density > 0.0)) r.fail("/density", "expected a density > 0 (" + s.units.density + ")");
+  if (r.has("/aero/mach")) s.mach = r.number("/aero/mach");
+
+  if (r.has("/outputs") && !r.at("/outputs").is_mapping())
+    r.at("/outputs").fail_expected("a mapping with `sensors` and/or `loads` lists");
+  r.keys("/outputs", {"sensors", "loads"});
+  s.has_outputs = r.has("/outputs");
+
+  if (r.has("/structure/modal") || r.has("/aero/dlm")) {
+    // Data-driven model (e.g. Nastran QHH with its modes): modal masses and frequencies, the
+    // GAF table from a GAF source file, or by the doublet lattice, at one Mach number.
+    if (r.has("/structure/modal")) {
+      s.structure_source = StructureSource::modal;
+      read_modal_structure(r, s);
+    } else {
+      s.structure_source = StructureSource::mode_shapes;
+    }
+    if (r.has("/aero/dlm")) {
+      s.aero_source = AeroSource::dlm;
+      if (!r.has("/aero/modes"))
+        r.fail("/aero/modes", "a doublet-lattice source (`aero: dlm:`) needs the mode shapes file");
+      s.dlm_deck = dir / r.text("/aero/dlm");
+      s.dlm_modes = dir / r.text("/aero/modes");
+      if (r.has("/aero/k")) s.k = r.numbers("/aero/k");
+    } else {
+      s.aero_source = AeroSource::gaf_file;
+      if (!r.has("/aero/gaf"))
+        r.fail("/aero/gaf", "a modal-data structure needs a GAF source file");
+      s.gaf_file = dir / r.text("/aero/gaf");
+    }
+    read_damping(r, s);
+    read_fit(r, s.fit);
+    read_channels(r, s);
+    read_row_outputs(r, s);
+    return s;
+  }
+
+  // Strip-theory settings (beam wing and typical section).
+  const std::string st = "/aero/strip_theory";
+  s.aero_source = AeroSource::strip_theory;
+  s.strips.semichord = r.number(st + "/semichord");
+  s.strips.axis = r.number(st + "/axis");
+  s.strips.hinge = r.number_or(st + "/hinge", 1.0);
+  s.strips.gust = r.has(st + "/gust") && r.flag(st + "/gust");
+  s.k = r.numbers("/aero/k");
+
+  if (r.has("/structure/typical_section")) {
+    s.structure_source = StructureSource::typical_section;
+    read_typical_section(r, s);
+    read_damping(r, s);
+    read_fit(r, s.fit);
+    read_channels(r, s);
+    read_row_outputs(r, s);
+    return s;
+  }
+
+  s.structure_source = StructureSource::beam_file;
+  s.beam_file = dir / r.text("/structure/file");
+  if (r.has("/structure/modes")) s.beam_modes = r.at("/structure/modes").integer(1, 10000);
+  read_damping(r, s);
+  s.strips.strips = r.integer_or(st + "/strips", 40, 1, 100000);
+  if (r.has(st + "/flap")) {
+    const std::vector<double> f = r.numbers(st + "/flap");
+    if (f.size() != 2 || !(f[1] > f[0])) r.fail(st + "/flap", "expected [start, end] in m");
+    s.strips.flap_start = f[0];
+    s.strips.flap_end = f[1];
+  }
+  read_fit(r, s.fit);
+  read_channels(r, s);
+  read_station_outputs(r, s);
+  return s;
+}
+
+}  // namespace ase
