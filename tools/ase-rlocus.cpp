@@ -1,6 +1,7 @@
 // ase-rlocus: root loci and eigenvalue sweeps. parse -> root_locus() (kinds/root_locus_study.hpp,
 // over analysis/root_locus.hpp) or root_locus_study() -> write_output (tables branches,
 // crossings, zeros). Columns and options: docs/analysis-rlocus.md.
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <sstream>
@@ -108,6 +109,9 @@ int main(int argc, char** argv) {
       });
       tool::write_output(out, r.document, OutputFormat::csv);
       if (!out.quiet) std::cerr << "ase-rlocus: " << r.summary() << "\n";
+      tool::require_complete(r.failed, r.cases, "cases", "the error rows of the cases table");
+      tool::require_complete(r.failed_points, 0, "operating points",
+                             "the failed_point rows of the cases table");
       return;
     }
     if (model.empty()) throw InputError("no PLANT given (or use --study FILE.yaml)");
@@ -127,5 +131,7 @@ int main(int argc, char** argv) {
       for (std::string line; std::getline(lines, line);)
         std::cerr << (line.rfind("  ", 0) == 0 ? "" : "ase-rlocus: ") << line << "\n";
     }
+    tool::require_complete(r.sweep.failed.size(), std::max(r.grid_points, r.sweep.failed.size()),
+                           "operating points", "the table failed_points");
   });
 }

@@ -113,8 +113,7 @@ int main(int argc, char** argv) {
     };
     const StudySummary s = run_study_mpi(mpi, cases, run_case, o);
     if (show) std::cerr << "\n";
-    if (s.failed > 0)
-      throw NumericalError(std::to_string(s.failed) + " of " + std::to_string(s.cases) +
-                           " cases failed (see the error column of " + output + ")");
+    tool::require_complete(s.failed, s.cases, "cases",
+                           "see the error column of " + output);
   });
 }

@@ -31,12 +31,6 @@ std::string text(double v) {
   return std::isnan(v) ? "nan" : v > 0 ? "inf" : "-inf";
 }
 
-std::string kind_list() {
-  std::string k;
-  for (const auto& n : relinearizer_names()) k += (k.empty() ? "" : ", ") + n;
-  return k;
-}
-
 double plant_velocity(const StateSpace& sys) {
   if (auto v = sys.operating_point().get(op::velocity)) return *v;
   return 0.0;
@@ -263,7 +257,7 @@ StateSpace read_gust_model(const std::filesystem::path& path, const std::string&
     throw InputError(path.string() + ": --at " + at +
                      ": the file is a linear model at one operating point; --at applies to model "
                      "files of the kinds " +
-                     kind_list());
+                     model_kind_list());
   return read_state_space(path);
 }
 

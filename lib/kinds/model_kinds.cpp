@@ -44,12 +44,6 @@ std::vector<RelinearizerEntry> all_kinds() {
   return all;
 }
 
-std::string join(const std::vector<std::string>& names) {
-  std::string s;
-  for (const auto& n : names) s += (s.empty() ? "" : ", ") + n;
-  return s.empty() ? "none" : s;
-}
-
 }  // namespace
 
 void register_relinearizer(RelinearizerEntry entry) {
@@ -74,6 +68,12 @@ std::vector<std::string> relinearizer_names() {
   return names;
 }
 
+std::string model_kind_list() {
+  std::string s;
+  for (const auto& n : relinearizer_names()) s += (s.empty() ? "" : ", ") + n;
+  return s.empty() ? "none" : s;
+}
+
 std::unique_ptr<RelinearizableModel> open_model_kind(const std::filesystem::path& path) {
   const std::vector<RelinearizerEntry> kinds = all_kinds();
   for (const auto& e : kinds) {
@@ -88,7 +88,7 @@ std::unique_ptr<RelinearizableModel> open_relinearizable(const std::filesystem::
   throw InputError(path.string() + ": cannot sweep '" + parameter +
                    "': the file is a linear model at one operating point and cannot be "
                    "re-linearized (re-linearizable model kinds: " +
-                   join(relinearizer_names()) +
+                   model_kind_list() +
                    "). Sweep a loop gain instead (--sweep gain=START:STEP:STOP with --feedback), "
                    "or give a model file of a kind listed above.");
 }

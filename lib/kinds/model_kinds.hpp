@@ -40,6 +40,9 @@ void register_relinearizer(RelinearizerEntry entry);
 /// registration order.
 std::vector<std::string> relinearizer_names();
 
+/// relinearizer_names() joined for messages: "aeroelastic, rotor, ...".
+std::string model_kind_list();
+
 /// Opens `path` with the first kind that accepts it (built-in kinds first); nullptr when no
 /// kind accepts it (a plain state-space model file, a matrix file).
 /// @throws InputError from the kind's reader (file, line, key) when the file is of a kind but

@@ -236,9 +236,9 @@ TEST(RlocusStudy, GridOfFlightConditionsOneTidyTable) {
   }
   const auto r = run_tool("ase-rlocus", "--study " + (dir / "study.yaml").string() +
                                             " --jobs 2 -o " + (dir / "table.csv").string());
-  ASSERT_EQ(r.exit_code, 0) << r.err;
+  ASSERT_EQ(r.exit_code, 1) << r.err;  // a failed case: the table is written, the exit is 1
   EXPECT_THAT(r.err, HasSubstr("3 cases"));
-  EXPECT_THAT(r.err, HasSubstr("1 failed"));
+  EXPECT_THAT(r.err, HasSubstr("1 of 3 cases failed"));
   const auto rows = csv_rows(read_text(dir / "table.csv"));
   ASSERT_GE(rows.size(), 4u);
   EXPECT_EQ(rows[0], (std::vector<std::string>{"case", "model", "altitude", "parameter", "row",
@@ -278,7 +278,10 @@ TEST(RlocusStudy, GainStudyJsonAndErrors) {
       << "'disp1->force2', 'vel1->force1']\n";
   }
   auto r = run_tool("ase-rlocus", "--study " + (dir / "study.yaml").string() + " --format json -q");
-  ASSERT_EQ(r.exit_code, 0) << r.err;
+  // Before: exit 0 although a case failed. The table is written, and the exit status is 1 like
+  // ase-study's, so that a script notices.
+  ASSERT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("1 of 3 cases failed"));
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["metadata"].at("cases"), "3");
   EXPECT_EQ(j["metadata"].at("failed"), "1");

@@ -131,6 +131,14 @@ CLI::Validator non_negative_number() {
   return number_check([](double v) { return v >= 0.0; }, "a number >= 0", "NONNEGATIVE");
 }
 
+void require_complete(std::size_t failed, std::size_t total, const std::string& what,
+                      const std::string& where) {
+  if (failed == 0) return;
+  throw NumericalError(std::to_string(failed) +
+                       (total > 0 ? " of " + std::to_string(total) : std::string()) + " " + what +
+                       " failed (" + where + ")");
+}
+
 bool progress_enabled(bool quiet) { return !quiet && isatty(STDERR_FILENO); }
 
 }  // namespace ase::tool

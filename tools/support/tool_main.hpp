@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// Shared behaviour of every ase-* tool: --version, --limit (core/limits.hpp), exit code 0 on
-/// success and 2 on bad input,
+/// success, 2 on bad input and 1 on a numerical failure or an incomplete run,
 /// one-line error messages on stderr prefixed with the tool name, progress only on a terminal.
 
 #include <CLI/CLI.hpp>
@@ -22,6 +22,13 @@ int run(CLI::App& app, int argc, char** argv, const std::function<void()>& body)
 /// std::to_string, DBL_MAX as a 309-digit number.)
 CLI::Validator positive_number();
 CLI::Validator non_negative_number();
+
+/// Called after the outputs are written: when `failed` of `total` cases or points failed (each
+/// recorded in the output), throws NumericalError "N of M WHAT failed (WHERE)" ("N WHAT failed"
+/// when total is 0, unknown), so that the
+/// tool exits 1 like a numerical failure and a script notices, while the output stays.
+void require_complete(std::size_t failed, std::size_t total, const std::string& what,
+                      const std::string& where);
 
 /// True when stderr is a terminal and progress output is allowed.
 bool progress_enabled(bool quiet);
