@@ -62,14 +62,7 @@ int main(int argc, char** argv) {
     const bool progress = tool::progress_enabled(quiet);
     if (progress)
       for (const std::string& w : model.warnings) std::cerr << "ase-dlm: warning: " << w << "\n";
-    DlmProgress bar;
-    if (progress)
-      bar = [](int done, int total) {
-        const int width = 40, filled = width * done / total;
-        std::cerr << "\rase-dlm: [" << std::string(static_cast<std::size_t>(filled), '#')
-                  << std::string(static_cast<std::size_t>(width - filled), ' ') << "] " << done
-                  << "/" << total << " (Mach, k)" << (done == total ? "\n" : "") << std::flush;
-      };
+    const DlmProgress bar = progress ? tool::progress_bar("ase-dlm", "(Mach, k)") : DlmProgress{};
     const bool op4 = output.size() > 4 && output.substr(output.size() - 4) == ".op4";
     if (op4) {
       const std::vector<ComplexMatrix> q = dlm_generalized_forces(model, pairs, o, bar);

@@ -1,9 +1,13 @@
 // ase-flutter: V-g / V-f sweep of an aeroelastic model file by p-k on the tabulated GAFs or by
 // the eigenvalue sweep of the rational state-space model; the points and crossings tables
-// (aeroelastic/flutter_result.hpp) through tools/support/tool_output.hpp.
+// (aeroelastic/flutter_result.hpp) through tools/support/tool_output.hpp. With a Nastran deck and
+// --modes: the deck's own FLUTTER cases by p-k on doublet-lattice GAFs
+// (aeroelastic/deck_flutter.hpp).
+#include <filesystem>
 #include <iostream>
 
 #include "asekit/aeroelastic/aeroelastic_file.hpp"
+#include "asekit/aeroelastic/deck_flutter.hpp"
 #include "asekit/aeroelastic/flight_parameters.hpp"
 #include "asekit/aeroelastic/pk_flutter.hpp"
 #include "asekit/core/error.hpp"
@@ -24,17 +28,28 @@ int main(int argc, char** argv) {
       "divergence; parameter, value, branch, freq_hz, omega, direction, kind: the schema of\n"
       "ase-rlocus): JSON table `crossings`, CSV FILE_STEM.crossings.csv beside -o FILE (on\n"
       "stdout after the points, under '# crossings'). JSON metadata: method, parameter, "
-      "density.\n"};
+      "density.\n"
+      "ase-flutter DECK.bdf --modes MODES runs the deck's own FLUTTER cards (PK; FLFACT "
+      "densities,\n"
+      "Mach numbers and velocities) on doublet-lattice GAFs at its MKAERO pairs (docs/panel.md):\n"
+      "the same tables with leading columns flutter_id, mach, density.\n"};
   app.name("ase-flutter");
   tool::setup_app(app, "ase-flutter models/goland_wing/aeroelastic.yaml --sweep velocity=60:5:200");
   std::string model, sweep, method = "pk", interpolation;
   double density = -1.0;
   tool::OutputOptions out;
-  app.add_option("MODEL", model, "aeroelastic model file (YAML, kind: aeroelastic)")->required();
-  std::string at;
-  app.add_option("--sweep", sweep,
-                 "velocity=START:STEP:STOP (m/s), density=... (kg/m^3) or altitude=... (m, ISA)")
+  app.add_option("MODEL", model,
+                 "aeroelastic model file (YAML, kind: aeroelastic), or a Nastran deck with --modes")
       ->required();
+  std::string at, modes, kernel = "quartic";
+  app.add_option("--sweep", sweep,
+                 "velocity=START:STEP:STOP (m/s), density=... (kg/m^3) or altitude=... (m, ISA); "
+                 "required for a model file");
+  app.add_option("--modes", modes,
+                 "with a Nastran deck as MODEL: its mode shapes (.f06, .pch or .csv); runs the "
+                 "deck's FLUTTER cases");
+  app.add_option("--kernel", kernel, "deck: DLM kernel, quartic (default) or parabolic")
+      ->check(CLI::IsMember({"quartic", "parabolic"}));
   app.add_option("--at", at,
                  "fixed flight-condition values (docs/aeroelastic.md table: V/velocity, "
                  "rho/density, altitude, Mach/mach, dynamic_pressure/q), e.g. altitude=3000 "
@@ -48,6 +63,40 @@ int main(int argc, char** argv) {
                  "air density (kg/m^3), the same as --at rho=...; default: the model's `density`");
   tool::add_output_options(app, out, "the points table (CSV default; JSON with the crossings)");
   return tool::run(app, argc, argv, [&] {
+    if (!modes.empty()) {
+      if (!sweep.empty() || !at.empty() || density > 0.0 || method != "pk" ||
+          !interpolation.empty())
+        throw InputError(
+            "--modes runs the deck's FLUTTER cards (PK, their densities, Mach numbers "
+            "and velocities): --sweep, --at, --density, --method and "
+            "--interpolation do not apply");
+      DeckFlutterOptions o;
+      o.dlm.kernel = dlm_kernel_from_string(kernel);
+      if (tool::progress_enabled(out.quiet)) o.progress = tool::progress_bar("ase-flutter", "GAFs");
+      const DeckFlutter r = deck_flutter(model, modes, o);
+      ResultDocument doc{"ase-flutter",
+                         {{"method", "pk"},
+                          {"parameter", "velocity"},
+                          {"deck", model},
+                          {"modes", modes},
+                          {"kernel", kernel}},
+                         deck_flutter_tables(r)};
+      tool::write_output(out, doc, OutputFormat::csv);
+      if (!out.quiet)
+        for (const std::string& w : r.warnings) std::cerr << "ase-flutter: warning: " << w << "\n";
+      if (!out.quiet)
+        for (const DeckFlutterCase& c : r.cases)
+          for (const FlutterCrossing& x : c.sweep.crossings)
+            std::cerr << "ase-flutter: FLUTTER " << c.card.id << " (Mach "
+                      << format_double(c.card.mach) << ", density " << format_double(c.card.density)
+                      << "): " << x.kind << " at velocity " << format_double(x.value) << ", "
+                      << format_double(x.frequency_hz()) << " Hz (branch " << x.branch + 1 << ")\n";
+      return;
+    }
+    const std::string ext = std::filesystem::path(model).extension().string();
+    if (ext == ".bdf" || ext == ".dat" || ext == ".nas" || ext == ".bulk")
+      throw InputError(model + ": a Nastran deck needs its mode shapes: --modes MODES");
+    if (sweep.empty()) throw InputError("--sweep is required for an aeroelastic model file");
     const SweepRange range = parse_sweep_range(sweep, false, "--sweep", "velocity");
     // The swept parameter and the fixed ones are rows of the operating-point table
     // (aeroelastic/flight_parameters.hpp), combined by its rules at every value.

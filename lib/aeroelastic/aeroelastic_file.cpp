@@ -6,6 +6,7 @@
 #include "asekit/aero/detail/document_reader.hpp"
 #include "asekit/aero/gaf_file.hpp"
 #include "asekit/aero/strip_theory.hpp"
+#include "asekit/aeroelastic/deck_flutter.hpp"
 #include "asekit/aeroelastic/wing_strips.hpp"
 #include "asekit/io/csv_table.hpp"
 #include "asekit/io/mode_shapes.hpp"
@@ -37,7 +38,8 @@ ControllerElement read_loop_element(const detail::Reader& r, const std::string& 
     e.keys({"kind", "A", "B", "C", "D"});
     const auto nx = static_cast<Eigen::Index>(e["A"].size());
     const Node b = e["B"], c = e["C"];
-    const auto nu = static_cast<Eigen::Index>(nx > 0 ? b[std::size_t{0}].size() : e["D"][std::size_t{0}].size());
+    const auto nu = static_cast<Eigen::Index>(nx > 0 ? b[std::size_t{0}].size()
+                                                     : e["D"][std::size_t{0}].size());
     const auto ny = static_cast<Eigen::Index>(nx > 0 ? c.size() : e["D"].size());
     return state_space_element(r.matrix(q + "/A", nx, nx), r.matrix(q + "/B", nx, nu),
                                r.matrix(q + "/C", ny, nx), r.matrix(q + "/D", ny, nu), where);
@@ -53,15 +55,17 @@ ControllerElement read_loop_element(const detail::Reader& r, const std::string& 
   const std::vector<std::string> names = element_parameter_names(k);
   const char* hint = nullptr;
   if (k == ElementKind::lead_lag && (e.has("zero") || e.has("pole")))
-    hint = "lead_lag is k (T1 s + 1) / (T2 s + 1) with T1, T2 in s; the earlier "
-           "(s/zero + 1)/(s/pole + 1) is k = 1, T1 = 1/zero, T2 = 1/pole";
+    hint =
+        "lead_lag is k (T1 s + 1) / (T2 s + 1) with T1, T2 in s; the earlier "
+        "(s/zero + 1)/(s/pole + 1) is k = 1, T1 = 1/zero, T2 = 1/pole";
   else if (k == ElementKind::notch && (e.has("zeta_zero") || e.has("zeta_pole")))
     hint = "notch takes omega (rad/s), zeta_z and zeta_p (zeta_zero and zeta_pole renamed)";
   else if (e.has("gain"))
     hint = "the gain of an element is `k` (asekit's controller vocabulary, as ase-tune writes)";
   else if (k == ElementKind::first_order && e.has("pole"))
-    hint = "first_order is k / (tau s + 1) with tau in s; the earlier pole/(s + pole) is "
-           "k = 1, tau = 1/pole";
+    hint =
+        "first_order is k / (tau s + 1) with tau in s; the earlier pole/(s + pole) is "
+        "k = 1, tau = 1/pole";
   if (hint) e.fail(hint);
   std::vector<std::string> allowed{"kind"};
   allowed.insert(allowed.end(), names.begin(), names.end());
@@ -227,20 +231,14 @@ GafSet read_dlm_source(const detail::Reader& r, const std::filesystem::path& dir
     r.fail("/aero/dlm", e.what());
   }
   if (!structure_from_modes) return set;
-  const int n = modes.num_modes();
-  s.structure.M = Matrix::Zero(n, n);
-  s.structure.C = Matrix::Zero(n, n);
-  s.structure.K = Matrix::Zero(n, n);
-  for (int i = 0; i < n; ++i) {
-    const auto& m = modes.modes[static_cast<std::size_t>(i)];
-    const double w = 2.0 * std::numbers::pi * m.frequency_hz;
-    if (!(m.generalized_mass > 0.0))
-      r.fail("/aero/modes", modes.source + ": mode " + std::to_string(m.id) +
-                                " has generalized mass " + format_double(m.generalized_mass) +
-                                ", expected > 0");
-    s.structure.M(i, i) = m.generalized_mass;
-    s.structure.K(i, i) = m.generalized_mass * w * w;
-    s.structure.names.push_back("mode" + std::to_string(m.id));
+  try {
+    const ModalStructure m = modal_structure_from_modes(modes);
+    s.structure.M = m.M;
+    s.structure.C = m.C;
+    s.structure.K = m.K;
+    s.structure.names = m.names;
+  } catch (const InputError& e) {
+    r.fail("/aero/modes", e.what());
   }
   return set;
 }

@@ -4,6 +4,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "asekit/aeroelastic/deck_flutter.hpp"
+#include "asekit/io/number_format.hpp"
 #include "support/test_support.hpp"
 
 namespace {
@@ -34,8 +36,9 @@ TEST(AseFlutter, CsvColumnsAndJsonCrossings) {
   EXPECT_NE(crossings.find(",to_unstable,flutter,"), std::string::npos) << crossings;
   for (const std::string method : {"pk", "ss"}) {
     const std::filesystem::path out = ase::test::temp_dir() / "flutter.json";
-    const auto r = run_tool("ase-flutter", goland() + " --sweep velocity=100:10:160 --method " +
-                                               method + " -o " + out.string());  // JSON by extension
+    const auto r =
+        run_tool("ase-flutter", goland() + " --sweep velocity=100:10:160 --method " + method +
+                                    " -o " + out.string());  // JSON by extension
     ASSERT_EQ(r.exit_code, 0) << r.err;
     const nlohmann::json j = nlohmann::json::parse(ase::test::read_text(out));
     // The document of every tool (docs/tools.md): tool, metadata, tables with units.
@@ -96,6 +99,72 @@ TEST(AseFlutter, BadSweepExitsTwo) {
   const auto r = run_tool("ase-flutter", goland() + " --sweep velocity=100:-10:160");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("--sweep"), std::string::npos);
+}
+
+// A deck's own FLUTTER case (`ase-flutter DECK.bdf --modes MODES`): the test wing of tests/support
+// with plunge (2 Hz) and pitch about mid-chord (5 Hz) of generalized mass 30, PK at Mach 0 over
+// 2 to 80 m/s. The tool's crossings are the library's (deck_flutter) digit for digit.
+std::filesystem::path flutter_deck(const std::filesystem::path& dir) {
+  const auto deck = ase::test::write_rectangular_wing(
+      dir,
+      "MKAERO1,0.,,,,,,,,+M\n+M,0.001,0.05,0.1,0.2,0.5,1.,2.\nFLUTTER,30,PK,31,32,33\n"
+      "FLFACT,31,1.\nFLFACT,32,0.\nFLFACT,33,2.,THRU,80.,40\n");
+  std::string csv = "mode,freq_hz,generalized_mass,grid,t1,t2,t3,r1,r2,r3\n";
+  const double x[5] = {0.0, 1.0, 0.0, 1.0, 0.5};
+  for (int g = 1; g <= 5; ++g) csv += "1,2,30," + std::to_string(g) + ",0,0,1,0,0,0\n";
+  for (int g = 1; g <= 5; ++g)
+    csv +=
+        "2,5,30," + std::to_string(g) + ",0,0," + ase::format_double(0.5 - x[g - 1]) + ",0,1,0\n";
+  ase::test::write_text(dir / "modes.csv", csv);
+  return deck;
+}
+
+TEST(AseFlutterDeck, RunsTheDecksFlutterCardsAsTheLibrary) {
+  const auto dir = ase::test::temp_dir();
+  const auto deck = flutter_deck(dir);
+  const auto out = dir / "flutter.json";
+  const auto r = run_tool("ase-flutter", deck.string() + " --modes " +
+                                             (dir / "modes.csv").string() + " -o " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("FLUTTER 30 (Mach 0, density 1.225): flutter at velocity"),
+            std::string::npos)
+      << r.err;
+  const ase::DeckFlutter want = ase::deck_flutter(deck, dir / "modes.csv");
+  ASSERT_EQ(want.cases.size(), 1u);
+  const auto& wc = want.cases[0].sweep.crossings;
+  ASSERT_FALSE(wc.empty());
+  const nlohmann::json j = nlohmann::json::parse(ase::test::read_text(out));
+  EXPECT_EQ(j.at("metadata").at("method"), "pk");
+  const nlohmann::json& rows = j.at("tables").at("crossings").at("rows");
+  ASSERT_EQ(rows.size(), wc.size());
+  for (std::size_t i = 0; i < wc.size(); ++i) {
+    EXPECT_EQ(rows[i].at("flutter_id"), 30);
+    EXPECT_EQ(rows[i].at("mach"), 0.0);
+    EXPECT_EQ(rows[i].at("density"), 1.225);
+    EXPECT_EQ(rows[i].at("value").get<double>(), wc[i].value);
+    EXPECT_EQ(rows[i].at("freq_hz").get<double>(), wc[i].frequency_hz());
+    EXPECT_EQ(rows[i].at("kind"), wc[i].kind);
+  }
+  const nlohmann::json& points = j.at("tables").at("points").at("rows");
+  EXPECT_EQ(points.size(), 40u * 2u);  // 40 velocities x 2 branches
+  EXPECT_EQ(points[0].at("velocity"), 2.0);
+}
+
+TEST(AseFlutterDeck, BadInputExitsTwo) {
+  const auto dir = ase::test::temp_dir();
+  const auto deck = flutter_deck(dir);
+  const std::string modes = " --modes " + (dir / "modes.csv").string();
+  auto r = run_tool("ase-flutter", deck.string() + " -q");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--modes"), std::string::npos) << r.err;
+  r = run_tool("ase-flutter", deck.string() + modes + " --sweep velocity=1:1:2 -q");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("--sweep"), std::string::npos) << r.err;
+  std::filesystem::create_directories(dir / "plain");
+  const auto plain = ase::test::write_rectangular_wing(dir / "plain");
+  r = run_tool("ase-flutter", plain.string() + modes + " -q");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("no FLUTTER card"), std::string::npos) << r.err;
 }
 
 }  // namespace

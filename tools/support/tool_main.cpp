@@ -133,4 +133,13 @@ CLI::Validator non_negative_number() {
 
 bool progress_enabled(bool quiet) { return !quiet && isatty(STDERR_FILENO); }
 
+std::function<void(int, int)> progress_bar(const std::string& tool, const std::string& what) {
+  return [tool, what](int done, int total) {
+    const int width = 40, filled = total > 0 ? width * done / total : width;
+    std::cerr << "\r" << tool << ": [" << std::string(static_cast<std::size_t>(filled), '#')
+              << std::string(static_cast<std::size_t>(width - filled), ' ') << "] " << done << "/"
+              << total << " " << what << (done == total ? "\n" : "") << std::flush;
+  };
+}
+
 }  // namespace ase::tool

@@ -26,4 +26,10 @@ CLI::Validator non_negative_number();
 /// True when stderr is a terminal and progress output is allowed.
 bool progress_enabled(bool quiet);
 
+/// A progress bar on stderr, `TOOL: [####    ] done/total WHAT`, redrawn on one line and ended
+/// with a newline at done == total (for DlmProgress and other done/total callbacks; give it
+/// only when progress_enabled).
+std::function<void(int done, int total)> progress_bar(const std::string& tool,
+                                                      const std::string& what);
+
 }  // namespace ase::tool
