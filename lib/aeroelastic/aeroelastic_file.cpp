@@ -11,6 +11,7 @@
 #include "asekit/io/csv_table.hpp"
 #include "asekit/io/mode_shapes.hpp"
 #include "asekit/panel/nastran_aero_model.hpp"
+#include "asekit/panel/point_modes.hpp"
 #include "asekit/structure/beam_assembly.hpp"
 #include "asekit/structure/beam_file.hpp"
 
@@ -194,12 +195,147 @@ void read_modal_structure(const detail::Reader& r, const std::filesystem::path& 
   }
 }
 
+/// The structure of the modes: M = diag(generalized mass), K = diag(m (2 pi f)^2).
+void structure_from_mode_shapes(const detail::Reader& r, const ModeShapes& modes,
+                                AeroelasticSetup& s) {
+  try {
+    const ModalStructure m = modal_structure_from_modes(modes);
+    s.structure.M = m.M;
+    s.structure.C = m.C;
+    s.structure.K = m.K;
+    s.structure.names = m.names;
+  } catch (const InputError& e) {
+    r.fail("/aero/modes", e.what());
+  }
+}
+
+/// `aero: {panels: {...}, modes: {points, shapes}, mach, k}` (docs/panel.md, "Panels in YAML"):
+/// the doublet-lattice model without a deck, as ISAC's DLAT input gives it, and the modes'
+/// frequencies and generalized masses as a ModeShapes (the structure of the modes file form).
+DlmModel read_panel_model(const detail::Reader& r, ModeShapes& shapes) {
+  const std::string p = "/aero/panels", m = "/aero/modes";
+  r.keys(p, {"reference_chord", "symmetry", "gust_x0", "surfaces"});
+  const double cref = r.number(p + "/reference_chord");
+  if (!(cref > 0.0)) r.fail(p + "/reference_chord", "expected c_ref > 0 (k = omega c_ref / 2V)");
+  const Symmetry sym = r.has(p + "/symmetry")
+                           ? r.at(p + "/symmetry")
+                                 .choice<Symmetry>({{"none", Symmetry::none},
+                                                    {"symmetric", Symmetry::symmetric},
+                                                    {"antisymmetric", Symmetry::antisymmetric}})
+                           : Symmetry::none;
+  if (!r.has(m) || !r.at(m).is_mapping())
+    r.fail(m,
+           "with `panels:` the mode shapes at points: {points: [[x, y, z], ...], shapes: [...]}");
+  r.keys(m, {"points", "shapes"});
+  PointModes pm;
+  const Matrix pts = r.at(m + "/points").matrix();
+  if (pts.rows() < 3 || pts.cols() != 3)
+    r.fail(m + "/points", "expected a list of at least three points [x, y, z]");
+  pm.points = pts;
+  const auto np = static_cast<std::size_t>(pts.rows());
+  const Node shapes_node = r.at(m + "/shapes");
+  if (!shapes_node.is_list() || shapes_node.size() == 0)
+    shapes_node.fail_expected("a list of {name, frequency_hz, generalized_mass, z[, x, y]}");
+  shapes.source = r.at(m).ref().where();
+  for (std::size_t k = 0; k < shapes_node.size(); ++k) {
+    const std::string q = m + "/shapes/" + std::to_string(k);
+    r.keys(q, {"name", "frequency_hz", "generalized_mass", "x", "y", "z"});
+    pm.names.push_back(r.has(q + "/name") ? r.text(q + "/name") : "mode" + std::to_string(k + 1));
+    ModeShapes::Mode mode;
+    mode.id = static_cast<int>(k + 1);
+    mode.frequency_hz = r.number(q + "/frequency_hz");
+    mode.generalized_mass = r.number(q + "/generalized_mass");
+    shapes.modes.push_back(mode);
+    Eigen::MatrixX3d t = Eigen::MatrixX3d::Zero(pts.rows(), 3);
+    for (int c = 0; c < 3; ++c) {
+      const std::string key = q + "/" + std::string(1, "xyz"[c]);
+      if (!r.has(key)) {
+        if (c == 2) r.fail(key, "the z translations of the mode at the points");
+        continue;
+      }
+      const std::vector<double> v = r.numbers(key);
+      if (v.size() != np)
+        r.fail(key, "found " + std::to_string(v.size()) + " values, expected one per point (" +
+                        std::to_string(np) + ")");
+      for (std::size_t i = 0; i < np; ++i) t(static_cast<Eigen::Index>(i), c) = v[i];
+    }
+    pm.translations.push_back(t);
+  }
+  const Node list = r.at(p + "/surfaces");
+  if (!list.is_list() || list.size() == 0)
+    list.fail_expected("a list of panels {root_leading_edge, tip_leading_edge, root_chord, ...}");
+  std::vector<LiftingPanel> panels;
+  std::vector<std::vector<int>> panel_points;
+  int next_id = 1;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const std::string q = p + "/surfaces/" + std::to_string(i);
+    r.keys(q,
+           {"name", "root_leading_edge", "tip_leading_edge", "root_chord", "tip_chord",
+            "span_boxes", "chord_boxes", "span_divisions", "chord_divisions", "group", "points"});
+    LiftingPanel lp;
+    lp.name = r.has(q + "/name") ? r.text(q + "/name") : "surface " + std::to_string(i + 1);
+    auto point = [&](const std::string& key) {
+      const std::vector<double> v = r.numbers(key);
+      if (v.size() != 3)
+        r.fail(key, "found " + std::to_string(v.size()) + " numbers, expected [x, y, z]");
+      return Vector3(v[0], v[1], v[2]);
+    };
+    lp.root_leading_edge = point(q + "/root_leading_edge");
+    lp.tip_leading_edge = point(q + "/tip_leading_edge");
+    lp.root_chord = r.number(q + "/root_chord");
+    lp.tip_chord = r.number_or(q + "/tip_chord", lp.root_chord);
+    for (const char* dir : {"span", "chord"}) {
+      const std::string boxes = q + "/" + dir + "_boxes", div = q + "/" + dir + "_divisions";
+      if (r.has(boxes) == r.has(div))
+        r.fail(q, std::string("give ") + dir + "_boxes or " + dir + "_divisions");
+      std::vector<double> d;
+      try {
+        d = r.has(div) ? r.numbers(div) : uniform_divisions(r.at(boxes).integer(1, 10000));
+      } catch (const InputError& e) {
+        r.fail(r.has(div) ? div : boxes, e.what());
+      }
+      (std::string(dir) == "span" ? lp.span_divisions : lp.chord_divisions) = d;
+    }
+    lp.group = r.integer_or(q + "/group", 1, 0, 1000000);
+    lp.first_box_id = next_id;
+    next_id += (static_cast<int>(lp.span_divisions.size()) - 1) *
+               (static_cast<int>(lp.chord_divisions.size()) - 1);
+    std::vector<int> use;
+    if (r.has(q + "/points"))
+      for (const Node& n : r.at(q + "/points").items())
+        use.push_back(n.integer(1, static_cast<int>(np)) - 1);
+    panels.push_back(std::move(lp));
+    panel_points.push_back(std::move(use));
+  }
+  try {
+    return point_mode_dlm_model(build_box_layout(std::move(panels)), sym, cref,
+                                r.number_or(p + "/gust_x0", 0.0), pm, panel_points);
+  } catch (const InputError& e) {
+    r.fail(p, e.what());
+  }
+}
+
 /// `aero: {dlm: deck.bdf, modes: modes.f06[, k: [...]]}` (docs/panel.md): the GAF set by the
 /// doublet-lattice method at the Mach of `/aero/mach` (the deck's MKAERO pairs at that Mach, or
 /// its k list with `k:`; every deck pair without `mach:`). Without `structure: modal:` the
 /// structure is the modes file's: M = diag(generalized mass), K = diag(m (2 pi f)^2).
 GafSet read_dlm_source(const detail::Reader& r, const std::filesystem::path& dir,
                        bool structure_from_modes, AeroelasticSetup& s) {
+  if (r.has("/aero/panels")) {
+    if (r.has("/aero/dlm")) r.fail("/aero/panels", "give `panels:` or `dlm:` (a deck), not both");
+    ModeShapes modes;
+    const DlmModel model = read_panel_model(r, modes);
+    if (!r.has("/aero/k")) r.fail("/aero/k", "the reduced frequencies k = omega c_ref / (2V)");
+    GafSet set;
+    try {
+      set =
+          dlm_gaf_set(model, mkaero_pairs({r.number_or("/aero/mach", 0.0)}, r.numbers("/aero/k")));
+    } catch (const InputError& e) {
+      r.fail("/aero/k", e.what());
+    }
+    if (structure_from_modes) structure_from_mode_shapes(r, modes, s);
+    return set;
+  }
   if (!r.has("/aero/modes"))
     r.fail("/aero/modes", "a doublet-lattice source (`aero: dlm:`) needs the mode shapes file");
   NastranAeroModel aero;
@@ -230,16 +366,7 @@ GafSet read_dlm_source(const detail::Reader& r, const std::filesystem::path& dir
   } catch (const InputError& e) {
     r.fail("/aero/dlm", e.what());
   }
-  if (!structure_from_modes) return set;
-  try {
-    const ModalStructure m = modal_structure_from_modes(modes);
-    s.structure.M = m.M;
-    s.structure.C = m.C;
-    s.structure.K = m.K;
-    s.structure.names = m.names;
-  } catch (const InputError& e) {
-    r.fail("/aero/modes", e.what());
-  }
+  if (structure_from_modes) structure_from_mode_shapes(r, modes, s);
   return set;
 }
 
@@ -342,7 +469,7 @@ AeroelasticSetup read_aeroelastic_file(const std::filesystem::path& path) {
                "actuators", "outputs", "control_loops"});
   r.keys("/structure", {"file", "modes", "modal", "typical_section", "damping"});
   r.keys("/structure/damping", {"kind", "values"});
-  r.keys("/aero", {"gaf", "mach", "strip_theory", "k", "dlm", "modes"});
+  r.keys("/aero", {"gaf", "mach", "strip_theory", "k", "dlm", "modes", "panels"});
   r.keys("/aero/strip_theory", {"semichord", "axis", "hinge", "gust", "strips", "flap"});
   r.keys("/fit", {"method", "lags", "num_lags", "lag_rule", "gust_lags", "a2", "exact_at_k",
                   "frequency_weights"});
@@ -408,13 +535,13 @@ AeroelasticSetup read_aeroelastic_file(const std::filesystem::path& path) {
     read_channels(r, s);
   };
 
-  if (r.has("/structure/modal") || r.has("/aero/dlm")) {
+  if (r.has("/structure/modal") || r.has("/aero/dlm") || r.has("/aero/panels")) {
     // Data-driven model (e.g. Nastran QHH with its modes): modal masses and frequencies, the
     // GAF table from a GAF source file, or by the doublet lattice, at one Mach number.
     const bool modal = r.has("/structure/modal");
     if (modal) read_modal_structure(r, path.parent_path(), s);
     GafSet set;
-    if (r.has("/aero/dlm")) {
+    if (r.has("/aero/dlm") || r.has("/aero/panels")) {
       set = read_dlm_source(r, path.parent_path(), !modal, s);
     } else {
       if (!r.has("/aero/gaf"))

@@ -96,5 +96,85 @@ TEST(DlmSource, MissingModesFileKey) {
   }
 }
 
+// The panels, box divisions and mode shapes at points given in the model file (`aero: panels:`,
+// as ISAC's DLAT input gives them) instead of a deck: the YAML form of the test wing of
+// tests/support (CAERO1 of 8 spanwise by 4 chordwise boxes, SPLINE1 through five grids, GUST X0 =
+// 0.3, plunge and pitch modes in modes.csv) gives the deck's modal and gust GAFs and its structure.
+std::string panel_yaml(const std::string& surface_extra, const std::string& points) {
+  return "kind: aeroelastic\n"
+         "aero:\n"
+         "  mach: 0.5\n"
+         "  k: [0, 0.05, 0.1, 0.2, 0.4, 0.7, 1.0, 1.5]\n"
+         "  panels:\n"
+         "    reference_chord: 1.0\n"
+         "    symmetry: symmetric\n"
+         "    gust_x0: 0.3\n"
+         "    surfaces:\n"
+         "      - {name: wing, root_leading_edge: [0, 0, 0], tip_leading_edge: [0, 4, 0],\n"
+         "         root_chord: 1, tip_chord: 1, chord_boxes: 4" +
+         surface_extra +
+         "}\n"
+         "  modes:\n"
+         "    points: " +
+         points +
+         "\n"
+         "    shapes:\n"
+         "      - {name: plunge, frequency_hz: 1, generalized_mass: 1, z: [1, 1, 1, 1, 1]}\n"
+         "      - {name: pitch, frequency_hz: 2, generalized_mass: 1,\n"
+         "         z: [0.25, -0.75, 0.25, -0.75, -0.25]}\n";
+}
+
+const char* kWingPoints = "[[0, 0, 0], [1, 0, 0], [0, 4, 0], [1, 4, 0], [0.5, 2, 0]]";
+
+TEST(DlmSource, PanelsInYamlGiveTheDecksForces) {
+  const fs::path dir = test::temp_dir();
+  test::write_rectangular_wing(dir);
+  test::write_text(dir / "deck.yaml",
+                   "kind: aeroelastic\naero:\n  dlm: wing.bdf\n  modes: modes.csv\n  mach: 0.5\n"
+                   "  k: [0, 0.05, 0.1, 0.2, 0.4, 0.7, 1.0, 1.5]\n");
+  test::write_text(dir / "panels.yaml", panel_yaml(", span_boxes: 8", kWingPoints));
+  const AeroelasticSetup deck = read_aeroelastic_file(dir / "deck.yaml");
+  const AeroelasticSetup yaml = read_aeroelastic_file(dir / "panels.yaml");
+  EXPECT_EQ(yaml.structure.M, deck.structure.M);
+  EXPECT_EQ(yaml.structure.K, deck.structure.K);
+  EXPECT_EQ(yaml.gaf.mode_names, (std::vector<std::string>{"plunge", "pitch"}));
+  ASSERT_EQ(yaml.gaf.num_gusts(), 1);
+  ASSERT_EQ(yaml.gaf.num_controls(), 0);  // the deck's flap (AESURF) has no YAML form yet
+  EXPECT_EQ(yaml.gaf.reference_length, deck.gaf.reference_length);
+  EXPECT_EQ(yaml.gaf.gust_reference_x, 0.3);
+  ASSERT_EQ(yaml.gaf.k, deck.gaf.k);
+  for (int i = 0; i < yaml.gaf.num_k(); ++i) {
+    const auto ii = static_cast<std::size_t>(i);
+    EXPECT_LT((yaml.gaf.qhh[ii] - deck.gaf.qhh[ii]).norm(), 1e-12 * deck.gaf.qhh[ii].norm()) << i;
+    EXPECT_LT((yaml.gaf.qhg[ii] - deck.gaf.qhg[ii]).norm(), 1e-12 * deck.gaf.qhg[ii].norm()) << i;
+  }
+  EXPECT_GT(deck.gaf.qhh.back().norm(), 1.0);  // not a vacuous comparison
+}
+
+TEST(DlmSource, PanelsInYamlBadInput) {
+  const fs::path dir = test::temp_dir();
+  auto error = [&](const std::string& text) {
+    test::write_text(dir / "bad.yaml", text);
+    try {
+      read_aeroelastic_file(dir / "bad.yaml");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  // Neither span_boxes nor span_divisions.
+  std::string e = error(panel_yaml("", kWingPoints));
+  EXPECT_NE(e.find("/aero/panels/surfaces/0"), std::string::npos) << e;
+  EXPECT_NE(e.find("span_boxes or span_divisions"), std::string::npos) << e;
+  // Collinear points leave the spline's tilt undetermined.
+  e = error(
+      panel_yaml(", span_boxes: 8", "[[0, 0, 0], [0, 1, 0], [0, 2, 0], [0, 3, 0], [0, 4, 0]]"));
+  EXPECT_NE(e.find("/aero/panels"), std::string::npos) << e;
+  EXPECT_NE(e.find("wing"), std::string::npos) << e;
+  // A misspelled key.
+  e = error(panel_yaml(", span_boxes: 8, span_boxs: 3", kWingPoints));
+  EXPECT_NE(e.find("span_boxs"), std::string::npos) << e;
+}
+
 }  // namespace
 }  // namespace ase
