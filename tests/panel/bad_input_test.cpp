@@ -10,6 +10,7 @@
 #include "asekit/core/error.hpp"
 #include "asekit/panel/dlm_gaf.hpp"
 #include "asekit/panel/nastran_aero_model.hpp"
+#include "asekit/panel/point_modes.hpp"
 #include "support/test_support.hpp"
 
 namespace ase {
@@ -141,6 +142,37 @@ TEST(DlmBadInput, UnknownCardsAreListedOnce) {
   const NastranAeroModel a = read_nastran_aero_model(dir / "a.bdf");
   ASSERT_EQ(a.warnings.size(), 1u);
   EXPECT_THAT(a.warnings[0], HasSubstr("CBAR (2), MAT1"));
+}
+
+// Mode shapes at points (panel/point_modes.hpp): shapes that do not match the points, a point
+// index out of range, collinear points in the panel's plane, no reference chord.
+TEST(DlmBadInput, PointModes) {
+  PointModes m;
+  m.points.resize(4, 3);
+  m.points << 0, 0, 0, 1, 0, 0, 0, 4, 0, 1, 4, 0;
+  m.names = {"plunge"};
+  m.translations = {Eigen::MatrixX3d::Zero(3, 3)};
+  const BoxLayout l = build_box_layout({wing()});
+  EXPECT_THAT([&] { point_mode_dlm_model(l, Symmetry::symmetric, 1.0, 0.0, m); },
+              ThrowsMessage<InputError>(AllOf(HasSubstr("plunge"), HasSubstr("one per point"))));
+  m.translations = {Eigen::MatrixX3d::Ones(4, 3)};
+  EXPECT_THAT([&] { point_mode_dlm_model(l, Symmetry::symmetric, 0.0, 0.0, m); },
+              ThrowsMessage<InputError>(HasSubstr("reference chord")));
+  EXPECT_THAT(
+      [&] {
+        point_mode_dlm_model(l, Symmetry::symmetric, 1.0, 0.0, m, {{0, 1, 7}});
+      },
+      ThrowsMessage<InputError>(AllOf(HasSubstr("wing"), HasSubstr("point 8"))));
+  EXPECT_THAT(
+      [&] {
+        point_mode_dlm_model(l, Symmetry::symmetric, 1.0, 0.0, m, {{0, 2}});
+      },
+      ThrowsMessage<InputError>(HasSubstr("wing")));
+  // The valid model: a plunge of 1 everywhere.
+  const DlmModel d = point_mode_dlm_model(l, Symmetry::symmetric, 1.0, 0.0, m);
+  EXPECT_NEAR(d.displacement.minCoeff(), 1.0, 1e-12);
+  EXPECT_NEAR(d.displacement.maxCoeff(), 1.0, 1e-12);
+  EXPECT_NEAR(d.slope.cwiseAbs().maxCoeff(), 0.0, 1e-12);
 }
 
 }  // namespace
