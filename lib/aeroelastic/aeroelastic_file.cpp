@@ -214,7 +214,7 @@ void structure_from_mode_shapes(const detail::Reader& r, const ModeShapes& modes
 /// frequencies and generalized masses as a ModeShapes (the structure of the modes file form).
 DlmModel read_panel_model(const detail::Reader& r, ModeShapes& shapes) {
   const std::string p = "/aero/panels", m = "/aero/modes";
-  r.keys(p, {"reference_chord", "symmetry", "gust_x0", "surfaces"});
+  r.keys(p, {"reference_chord", "symmetry", "gust_x0", "surfaces", "controls"});
   const double cref = r.number(p + "/reference_chord");
   if (!(cref > 0.0)) r.fail(p + "/reference_chord", "expected c_ref > 0 (k = omega c_ref / 2V)");
   const Symmetry sym = r.has(p + "/symmetry")
@@ -264,6 +264,12 @@ DlmModel read_panel_model(const detail::Reader& r, ModeShapes& shapes) {
   const Node list = r.at(p + "/surfaces");
   if (!list.is_list() || list.size() == 0)
     list.fail_expected("a list of panels {root_leading_edge, tip_leading_edge, root_chord, ...}");
+  auto point = [&](const std::string& key) {
+    const std::vector<double> v = r.numbers(key);
+    if (v.size() != 3)
+      r.fail(key, "found " + std::to_string(v.size()) + " numbers, expected [x, y, z]");
+    return Vector3(v[0], v[1], v[2]);
+  };
   std::vector<LiftingPanel> panels;
   std::vector<std::vector<int>> panel_points;
   int next_id = 1;
@@ -274,12 +280,6 @@ DlmModel read_panel_model(const detail::Reader& r, ModeShapes& shapes) {
             "span_boxes", "chord_boxes", "span_divisions", "chord_divisions", "group", "points"});
     LiftingPanel lp;
     lp.name = r.has(q + "/name") ? r.text(q + "/name") : "surface " + std::to_string(i + 1);
-    auto point = [&](const std::string& key) {
-      const std::vector<double> v = r.numbers(key);
-      if (v.size() != 3)
-        r.fail(key, "found " + std::to_string(v.size()) + " numbers, expected [x, y, z]");
-      return Vector3(v[0], v[1], v[2]);
-    };
     lp.root_leading_edge = point(q + "/root_leading_edge");
     lp.tip_leading_edge = point(q + "/tip_leading_edge");
     lp.root_chord = r.number(q + "/root_chord");
@@ -307,9 +307,37 @@ DlmModel read_panel_model(const detail::Reader& r, ModeShapes& shapes) {
     panels.push_back(std::move(lp));
     panel_points.push_back(std::move(use));
   }
+  std::vector<ControlSurface> controls;
+  if (r.has(p + "/controls")) {
+    const Node cl = r.at(p + "/controls");
+    if (!cl.is_list()) cl.fail_expected("a list of {name, hinge_point, hinge_axis, boxes}");
+    for (std::size_t i = 0; i < cl.size(); ++i) {
+      const std::string q = p + "/controls/" + std::to_string(i);
+      r.keys(q, {"name", "hinge_point", "hinge_axis", "boxes", "effectiveness"});
+      ControlSurface c;
+      c.name = r.text(q + "/name");
+      c.hinge_point = point(q + "/hinge_point");
+      c.hinge_axis = point(q + "/hinge_axis");
+      c.effectiveness = r.number_or(q + "/effectiveness", 1.0);
+      const Node boxes = r.at(q + "/boxes");
+      if (!boxes.is_list()) boxes.fail_expected("a list of box ids or [first, last] ranges");
+      for (const Node& n : boxes.items()) {
+        if (!n.is_list()) {
+          c.box_ids.push_back(n.integer(1, next_id - 1));
+          continue;
+        }
+        if (n.size() != 2) n.fail_expected("a range [first, last] of box ids");
+        const int lo = n[0].integer(1, next_id - 1), hi = n[1].integer(lo, next_id - 1);
+        for (int id = lo; id <= hi; ++id) c.box_ids.push_back(id);
+      }
+      controls.push_back(std::move(c));
+    }
+  }
   try {
-    return point_mode_dlm_model(build_box_layout(std::move(panels)), sym, cref,
-                                r.number_or(p + "/gust_x0", 0.0), pm, panel_points);
+    DlmModel model = point_mode_dlm_model(build_box_layout(std::move(panels)), sym, cref,
+                                          r.number_or(p + "/gust_x0", 0.0), pm, panel_points);
+    add_control_surfaces(model, controls);
+    return model;
   } catch (const InputError& e) {
     r.fail(p, e.what());
   }

@@ -115,4 +115,10 @@ BoxLayout build_box_layout(std::vector<LiftingPanel> panels) {
   return layout;
 }
 
+BoxMotion hinge_rotation(const AeroBox& box, const Vector3& origin, const Vector3& axis) {
+  // The rotation moves a point p by axis x (p - origin); its x derivative is axis x e_x.
+  return {box.normal.dot(axis.cross(box.centroid - origin)),
+          box.normal.dot(axis.cross(Vector3::UnitX()))};
+}
+
 }  // namespace ase

@@ -71,6 +71,14 @@ struct BoxLayout {
   double total_area() const;
 };
 
+/// Normal displacement and streamwise slope d/dx of a box's centroid, along the box normal, for
+/// a unit rotation (rad, right-hand rule) about the hinge line through `origin` along the unit
+/// vector `axis` (a control surface: Nastran AESURF).
+struct BoxMotion {
+  double displacement = 0.0, slope = 0.0;
+};
+BoxMotion hinge_rotation(const AeroBox& box, const Vector3& origin, const Vector3& axis);
+
 /// Divides the panels into boxes.
 /// @throws InputError naming the panel: negative chords or both chords zero, a root-to-tip edge
 ///   of zero length in the y-z plane (points ordered inconsistently: root and tip coincide in

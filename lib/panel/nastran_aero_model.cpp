@@ -208,11 +208,10 @@ NastranAeroModel nastran_aero_model(const NastranDeck& deck) {
       for (int id : detail::id_list(list, 2, "E")) {
         const int b = m.layout.box_index(id);
         if (b < 0) list.fail("box " + std::to_string(id) + " is not a box of any CAERO1 panel");
-        const AeroBox& box = m.layout.boxes[static_cast<std::size_t>(b)];
-        m.control_displacement(b, static_cast<Eigen::Index>(s)) =
-            eff * box.normal.dot(axis.cross(box.centroid - origin));
-        m.control_slope(b, static_cast<Eigen::Index>(s)) =
-            eff * box.normal.dot(axis.cross(Vector3::UnitX()));
+        const BoxMotion h =
+            hinge_rotation(m.layout.boxes[static_cast<std::size_t>(b)], origin, axis);
+        m.control_displacement(b, static_cast<Eigen::Index>(s)) = eff * h.displacement;
+        m.control_slope(b, static_cast<Eigen::Index>(s)) = eff * h.slope;
       }
     }
   }

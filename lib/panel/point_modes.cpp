@@ -75,4 +75,29 @@ DlmModel point_mode_dlm_model(BoxLayout layout, Symmetry symmetry, double refere
   return d;
 }
 
+void add_control_surfaces(DlmModel& model, const std::vector<ControlSurface>& controls) {
+  for (const ControlSurface& c : controls) {
+    if (c.box_ids.empty()) throw InputError("control surface '" + c.name + "': no boxes");
+    if (!(c.hinge_axis.norm() > 0.0))
+      throw InputError("control surface '" + c.name + "': a hinge axis of zero length");
+    const Vector3 axis = c.hinge_axis.normalized();
+    const Eigen::Index col = model.displacement.cols();
+    model.displacement.conservativeResize(Eigen::NoChange, col + 1);
+    model.slope.conservativeResize(Eigen::NoChange, col + 1);
+    model.displacement.col(col).setZero();
+    model.slope.col(col).setZero();
+    for (int id : c.box_ids) {
+      const int b = model.layout.box_index(id);
+      if (b < 0)
+        throw InputError("control surface '" + c.name + "': box " + std::to_string(id) +
+                         " is not a box of any panel");
+      const BoxMotion h =
+          hinge_rotation(model.layout.boxes[static_cast<std::size_t>(b)], c.hinge_point, axis);
+      model.displacement(b, col) = c.effectiveness * h.displacement;
+      model.slope(b, col) = c.effectiveness * h.slope;
+    }
+    model.control_names.push_back(c.name);
+  }
+}
+
 }  // namespace ase

@@ -21,6 +21,20 @@ struct PointModes {
   std::vector<Eigen::MatrixX3d> translations;  ///< per mode: points x 3 (x, y, z)
 };
 
+/// A control surface: the listed boxes rotate about a hinge line (as Nastran AESURF/AELIST).
+struct ControlSurface {
+  std::string name;
+  Vector3 hinge_point = Vector3::Zero();
+  Vector3 hinge_axis = Vector3::UnitY();  ///< rotation by the right-hand rule (normalized)
+  std::vector<int> box_ids;               ///< ids of the boxes that rotate
+  double effectiveness = 1.0;             ///< EFF
+};
+
+/// Appends the control surfaces' columns to the model's motions (after its modes and earlier
+/// controls). @throws InputError naming the surface for a box id of no box, a hinge axis of
+/// zero length, or no boxes.
+void add_control_surfaces(DlmModel& model, const std::vector<ControlSurface>& controls);
+
 /// The model of `layout` (symmetry about y = 0, c_ref, gust station x0, a gust column "gust"
 /// when `gust`) with the modes of `modes`: panel p is splined through the points listed in
 /// `panel_points[p]` (0-based rows of modes.points; all points when the list is empty or

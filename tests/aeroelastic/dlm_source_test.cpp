@@ -109,6 +109,9 @@ std::string panel_yaml(const std::string& surface_extra, const std::string& poin
          "    reference_chord: 1.0\n"
          "    symmetry: symmetric\n"
          "    gust_x0: 0.3\n"
+         "    controls:\n"
+         "      - {name: flap, hinge_point: [0.25, 0, 0], hinge_axis: [0, 1, 0], boxes: [[1, "
+         "32]]}\n"
          "    surfaces:\n"
          "      - {name: wing, root_leading_edge: [0, 0, 0], tip_leading_edge: [0, 4, 0],\n"
          "         root_chord: 1, tip_chord: 1, chord_boxes: 4" +
@@ -139,7 +142,7 @@ TEST(DlmSource, PanelsInYamlGiveTheDecksForces) {
   EXPECT_EQ(yaml.structure.K, deck.structure.K);
   EXPECT_EQ(yaml.gaf.mode_names, (std::vector<std::string>{"plunge", "pitch"}));
   ASSERT_EQ(yaml.gaf.num_gusts(), 1);
-  ASSERT_EQ(yaml.gaf.num_controls(), 0);  // the deck's flap (AESURF) has no YAML form yet
+  EXPECT_EQ(yaml.gaf.control_names, deck.gaf.control_names);  // the AESURF flap
   EXPECT_EQ(yaml.gaf.reference_length, deck.gaf.reference_length);
   EXPECT_EQ(yaml.gaf.gust_reference_x, 0.3);
   ASSERT_EQ(yaml.gaf.k, deck.gaf.k);
@@ -147,6 +150,7 @@ TEST(DlmSource, PanelsInYamlGiveTheDecksForces) {
     const auto ii = static_cast<std::size_t>(i);
     EXPECT_LT((yaml.gaf.qhh[ii] - deck.gaf.qhh[ii]).norm(), 1e-12 * deck.gaf.qhh[ii].norm()) << i;
     EXPECT_LT((yaml.gaf.qhg[ii] - deck.gaf.qhg[ii]).norm(), 1e-12 * deck.gaf.qhg[ii].norm()) << i;
+    EXPECT_LT((yaml.gaf.qhc[ii] - deck.gaf.qhc[ii]).norm(), 1e-12 * deck.gaf.qhc[ii].norm()) << i;
   }
   EXPECT_GT(deck.gaf.qhh.back().norm(), 1.0);  // not a vacuous comparison
 }
@@ -174,6 +178,11 @@ TEST(DlmSource, PanelsInYamlBadInput) {
   // A misspelled key.
   e = error(panel_yaml(", span_boxes: 8, span_boxs: 3", kWingPoints));
   EXPECT_NE(e.find("span_boxs"), std::string::npos) << e;
+  // A control surface's box beyond the lattice (boxes 1 to 32).
+  std::string text = panel_yaml(", span_boxes: 8", kWingPoints);
+  text.replace(text.find("[[1, 32]]"), 9, "[[1, 33]]");
+  e = error(text);
+  EXPECT_NE(e.find("/aero/panels/controls/0/boxes"), std::string::npos) << e;
 }
 
 }  // namespace
