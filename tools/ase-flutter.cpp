@@ -97,6 +97,7 @@ int main(int argc, char** argv) {
     if (ext == ".bdf" || ext == ".dat" || ext == ".nas" || ext == ".bulk")
       throw InputError(model + ": a Nastran deck needs its mode shapes: --modes MODES");
     if (sweep.empty()) throw InputError("--sweep is required for an aeroelastic model file");
+    if (kernel != "quartic") throw InputError("--kernel applies to a deck (with --modes)");
     const SweepRange range = parse_sweep_range(sweep, false, "--sweep", "velocity");
     // The swept parameter and the fixed ones are rows of the operating-point table
     // (aeroelastic/flight_parameters.hpp), combined by its rules at every value.
