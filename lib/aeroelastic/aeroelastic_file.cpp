@@ -6,10 +6,12 @@
 #include "asekit/aero/detail/document_reader.hpp"
 #include "asekit/aero/gaf_file.hpp"
 #include "asekit/aero/strip_theory.hpp"
+#include "asekit/aeroelastic/deck_flutter.hpp"
 #include "asekit/aeroelastic/wing_strips.hpp"
 #include "asekit/io/csv_table.hpp"
 #include "asekit/io/mode_shapes.hpp"
 #include "asekit/panel/nastran_aero_model.hpp"
+#include "asekit/panel/point_modes.hpp"
 #include "asekit/structure/beam_assembly.hpp"
 #include "asekit/structure/beam_file.hpp"
 
@@ -67,6 +69,43 @@ void build_modal_structure(const detail::Reader& r, const AeroelasticSpec& spec,
   }
 }
 
+void structure_from_mode_shapes(const detail::Reader& r, const ModeShapes& modes,
+                                AeroelasticSetup& s) {
+  try {
+    const ModalStructure m = modal_structure_from_modes(modes);
+    s.structure.M = m.M;
+    s.structure.C = m.C;
+    s.structure.K = m.K;
+    s.structure.names = m.names;
+  } catch (const InputError& e) {
+    r.fail("/aero/modes", e.what());
+  }
+}
+
+/// `aero: panels:` the doublet lattice of the file's panels, splined to its mode shapes at
+/// points, at the file's Mach and k list.
+GafSet build_panel_gafs(const detail::Reader& r, const AeroelasticSpec& spec,
+                        AeroelasticSetup& s) {
+  const PanelSpec& p = spec.panel;
+  DlmModel model;
+  try {
+    model = point_mode_dlm_model(build_box_layout(p.panels), p.symmetry, p.reference_chord,
+                                 p.gust_x0, p.modes, p.panel_points);
+    add_control_surfaces(model, p.controls);
+  } catch (const InputError& e) {
+    r.fail("/aero/panels", e.what());
+  }
+  GafSet set;
+  try {
+    set = dlm_gaf_set(model, mkaero_pairs({spec.mach.value_or(0.0)}, spec.k));
+  } catch (const InputError& e) {
+    r.fail("/aero/k", e.what());
+  }
+  if (spec.structure_source == StructureSource::mode_shapes)
+    structure_from_mode_shapes(r, p.shapes, s);
+  return set;
+}
+
 /// `aero: {dlm: deck.bdf, modes: modes.f06[, k: [...]]}` (docs/panel.md): the GAF set by the
 /// doublet-lattice method at the Mach of `/aero/mach` (the deck's MKAERO pairs at that Mach, or
 /// its k list with `k:`; every deck pair without `mach:`). With the structure from the modes
@@ -100,22 +139,7 @@ GafSet build_dlm_gafs(const detail::Reader& r, const AeroelasticSpec& spec, Aero
   } catch (const InputError& e) {
     r.fail("/aero/dlm", e.what());
   }
-  if (spec.structure_source != StructureSource::mode_shapes) return set;
-  const int n = modes.num_modes();
-  s.structure.M = Matrix::Zero(n, n);
-  s.structure.C = Matrix::Zero(n, n);
-  s.structure.K = Matrix::Zero(n, n);
-  for (int i = 0; i < n; ++i) {
-    const auto& m = modes.modes[static_cast<std::size_t>(i)];
-    const double w = 2.0 * std::numbers::pi * m.frequency_hz;
-    if (!(m.generalized_mass > 0.0))
-      r.fail("/aero/modes", modes.source + ": mode " + std::to_string(m.id) +
-                                " has generalized mass " + format_double(m.generalized_mass) +
-                                ", expected > 0");
-    s.structure.M(i, i) = m.generalized_mass;
-    s.structure.K(i, i) = m.generalized_mass * w * w;
-    s.structure.names.push_back("mode" + std::to_string(m.id));
-  }
+  if (spec.structure_source == StructureSource::mode_shapes) structure_from_mode_shapes(r, modes, s);
   return set;
 }
 
@@ -223,8 +247,9 @@ AeroelasticSetup build_aeroelastic_setup(const AeroelasticSpec& spec) {
   if (spec.aero_source != AeroSource::strip_theory) {
     // Data-driven model (e.g. Nastran QHH with its modes) at one Mach number.
     if (spec.structure_source == StructureSource::modal) build_modal_structure(r, spec, s);
-    const GafSet set = spec.aero_source == AeroSource::dlm ? build_dlm_gafs(r, spec, s)
-                                                           : read_gaf_source(spec.gaf_file);
+    const GafSet set = spec.aero_source == AeroSource::dlm      ? build_dlm_gafs(r, spec, s)
+                       : spec.aero_source == AeroSource::panels ? build_panel_gafs(r, spec, s)
+                                                                : read_gaf_source(spec.gaf_file);
     apply_damping(r, spec, s);
     try {
       s.gaf = set.at_mach(spec.mach.value_or(set.min_mach()));

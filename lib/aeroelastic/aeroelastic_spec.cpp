@@ -3,6 +3,7 @@
 #include <numbers>
 
 #include "asekit/aero/detail/document_reader.hpp"
+#include "asekit/panel/lifting_surface.hpp"
 
 namespace ase {
 
@@ -276,6 +277,140 @@ void read_fit(const detail::Reader& r, FitOptions& fo) {
   }
 }
 
+/// `aero: {panels: {...}, modes: {points, shapes}, mach, k}` (docs/panel.md, "Panels in YAML"):
+/// the doublet-lattice model without a deck, as ISAC's DLAT input gives it, and the modes'
+/// frequencies and generalized masses as a ModeShapes (the structure of the modes file form).
+void read_panel_model(const detail::Reader& r, PanelSpec& out) {
+  ModeShapes& shapes = out.shapes;
+  const std::string p = "/aero/panels", m = "/aero/modes";
+  r.keys(p, {"reference_chord", "symmetry", "gust_x0", "surfaces", "controls"});
+  const double cref = r.number(p + "/reference_chord");
+  if (!(cref > 0.0)) r.fail(p + "/reference_chord", "expected c_ref > 0 (k = omega c_ref / 2V)");
+  const Symmetry sym = r.has(p + "/symmetry")
+                           ? r.at(p + "/symmetry")
+                                 .choice<Symmetry>({{"none", Symmetry::none},
+                                                    {"symmetric", Symmetry::symmetric},
+                                                    {"antisymmetric", Symmetry::antisymmetric}})
+                           : Symmetry::none;
+  if (!r.has(m) || !r.at(m).is_mapping())
+    r.fail(m,
+           "with `panels:` the mode shapes at points: {points: [[x, y, z], ...], shapes: [...]}");
+  r.keys(m, {"points", "shapes"});
+  PointModes pm;
+  const Matrix pts = r.at(m + "/points").matrix();
+  if (pts.rows() < 3 || pts.cols() != 3)
+    r.fail(m + "/points", "expected a list of at least three points [x, y, z]");
+  pm.points = pts;
+  const auto np = static_cast<std::size_t>(pts.rows());
+  const Node shapes_node = r.at(m + "/shapes");
+  if (!shapes_node.is_list() || shapes_node.size() == 0)
+    shapes_node.fail_expected("a list of {name, frequency_hz, generalized_mass, z[, x, y]}");
+  shapes.source = r.at(m).ref().where();
+  for (std::size_t k = 0; k < shapes_node.size(); ++k) {
+    const std::string q = m + "/shapes/" + std::to_string(k);
+    r.keys(q, {"name", "frequency_hz", "generalized_mass", "x", "y", "z"});
+    pm.names.push_back(r.has(q + "/name") ? r.text(q + "/name") : "mode" + std::to_string(k + 1));
+    ModeShapes::Mode mode;
+    mode.id = static_cast<int>(k + 1);
+    mode.frequency_hz = r.number(q + "/frequency_hz");
+    mode.generalized_mass = r.number(q + "/generalized_mass");
+    shapes.modes.push_back(mode);
+    Eigen::MatrixX3d t = Eigen::MatrixX3d::Zero(pts.rows(), 3);
+    for (int c = 0; c < 3; ++c) {
+      const std::string key = q + "/" + std::string(1, "xyz"[c]);
+      if (!r.has(key)) {
+        if (c == 2) r.fail(key, "the z translations of the mode at the points");
+        continue;
+      }
+      const std::vector<double> v = r.numbers(key);
+      if (v.size() != np)
+        r.fail(key, "found " + std::to_string(v.size()) + " values, expected one per point (" +
+                        std::to_string(np) + ")");
+      for (std::size_t i = 0; i < np; ++i) t(static_cast<Eigen::Index>(i), c) = v[i];
+    }
+    pm.translations.push_back(t);
+  }
+  const Node list = r.at(p + "/surfaces");
+  if (!list.is_list() || list.size() == 0)
+    list.fail_expected("a list of panels {root_leading_edge, tip_leading_edge, root_chord, ...}");
+  auto point = [&](const std::string& key) {
+    const std::vector<double> v = r.numbers(key);
+    if (v.size() != 3)
+      r.fail(key, "found " + std::to_string(v.size()) + " numbers, expected [x, y, z]");
+    return Vector3(v[0], v[1], v[2]);
+  };
+  std::vector<LiftingPanel> panels;
+  std::vector<std::vector<int>> panel_points;
+  int next_id = 1;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const std::string q = p + "/surfaces/" + std::to_string(i);
+    r.keys(q,
+           {"name", "root_leading_edge", "tip_leading_edge", "root_chord", "tip_chord",
+            "span_boxes", "chord_boxes", "span_divisions", "chord_divisions", "group", "points"});
+    LiftingPanel lp;
+    lp.name = r.has(q + "/name") ? r.text(q + "/name") : "surface " + std::to_string(i + 1);
+    lp.root_leading_edge = point(q + "/root_leading_edge");
+    lp.tip_leading_edge = point(q + "/tip_leading_edge");
+    lp.root_chord = r.number(q + "/root_chord");
+    lp.tip_chord = r.number_or(q + "/tip_chord", lp.root_chord);
+    for (const char* dir : {"span", "chord"}) {
+      const std::string boxes = q + "/" + dir + "_boxes", div = q + "/" + dir + "_divisions";
+      if (r.has(boxes) == r.has(div))
+        r.fail(q, std::string("give ") + dir + "_boxes or " + dir + "_divisions");
+      std::vector<double> d;
+      try {
+        d = r.has(div) ? r.numbers(div) : uniform_divisions(r.at(boxes).integer(1, 10000));
+      } catch (const InputError& e) {
+        r.fail(r.has(div) ? div : boxes, e.what());
+      }
+      (std::string(dir) == "span" ? lp.span_divisions : lp.chord_divisions) = d;
+    }
+    lp.group = r.integer_or(q + "/group", 1, 0, 1000000);
+    lp.first_box_id = next_id;
+    next_id += (static_cast<int>(lp.span_divisions.size()) - 1) *
+               (static_cast<int>(lp.chord_divisions.size()) - 1);
+    std::vector<int> use;
+    if (r.has(q + "/points"))
+      for (const Node& n : r.at(q + "/points").items())
+        use.push_back(n.integer(1, static_cast<int>(np)) - 1);
+    panels.push_back(std::move(lp));
+    panel_points.push_back(std::move(use));
+  }
+  std::vector<ControlSurface> controls;
+  if (r.has(p + "/controls")) {
+    const Node cl = r.at(p + "/controls");
+    if (!cl.is_list()) cl.fail_expected("a list of {name, hinge_point, hinge_axis, boxes}");
+    for (std::size_t i = 0; i < cl.size(); ++i) {
+      const std::string q = p + "/controls/" + std::to_string(i);
+      r.keys(q, {"name", "hinge_point", "hinge_axis", "boxes", "effectiveness"});
+      ControlSurface c;
+      c.name = r.text(q + "/name");
+      c.hinge_point = point(q + "/hinge_point");
+      c.hinge_axis = point(q + "/hinge_axis");
+      c.effectiveness = r.number_or(q + "/effectiveness", 1.0);
+      const Node boxes = r.at(q + "/boxes");
+      if (!boxes.is_list()) boxes.fail_expected("a list of box ids or [first, last] ranges");
+      for (const Node& n : boxes.items()) {
+        if (!n.is_list()) {
+          c.box_ids.push_back(n.integer(1, next_id - 1));
+          continue;
+        }
+        if (n.size() != 2) n.fail_expected("a range [first, last] of box ids");
+        const int lo = n[0].integer(1, next_id - 1), hi = n[1].integer(lo, next_id - 1);
+        for (int id = lo; id <= hi; ++id) c.box_ids.push_back(id);
+      }
+      controls.push_back(std::move(c));
+    }
+  }
+  out.panels = std::move(panels);
+  out.panel_points = std::move(panel_points);
+  out.controls = std::move(controls);
+  out.modes = std::move(pm);
+  out.symmetry = sym;
+  out.reference_chord = cref;
+  out.gust_x0 = r.number_or(p + "/gust_x0", 0.0);
+}
+
 }  // namespace
 
 AeroelasticSpec read_aeroelastic_spec(const std::filesystem::path& path) {
@@ -285,7 +420,7 @@ AeroelasticSpec read_aeroelastic_spec(const std::filesystem::path& path) {
                "actuators", "outputs", "control_loops"});
   r.keys("/structure", {"file", "modes", "modal", "typical_section", "damping"});
   r.keys("/structure/damping", {"kind", "values"});
-  r.keys("/aero", {"gaf", "mach", "strip_theory", "k", "dlm", "modes"});
+  r.keys("/aero", {"gaf", "mach", "strip_theory", "k", "dlm", "modes", "panels"});
   r.keys("/aero/strip_theory", {"semichord", "axis", "hinge", "gust", "strips", "flap"});
   r.keys("/fit", {"method", "lags", "num_lags", "lag_rule", "gust_lags", "a2", "exact_at_k",
                   "frequency_weights"});
@@ -304,7 +439,7 @@ AeroelasticSpec read_aeroelastic_spec(const std::filesystem::path& path) {
   r.keys("/outputs", {"sensors", "loads"});
   s.has_outputs = r.has("/outputs");
 
-  if (r.has("/structure/modal") || r.has("/aero/dlm")) {
+  if (r.has("/structure/modal") || r.has("/aero/dlm") || r.has("/aero/panels")) {
     // Data-driven model (e.g. Nastran QHH with its modes): modal masses and frequencies, the
     // GAF table from a GAF source file, or by the doublet lattice, at one Mach number.
     if (r.has("/structure/modal")) {
@@ -313,7 +448,14 @@ AeroelasticSpec read_aeroelastic_spec(const std::filesystem::path& path) {
     } else {
       s.structure_source = StructureSource::mode_shapes;
     }
-    if (r.has("/aero/dlm")) {
+    if (r.has("/aero/panels")) {
+      if (r.has("/aero/dlm"))
+        r.fail("/aero/panels", "give `panels:` or `dlm:` (a deck), not both");
+      s.aero_source = AeroSource::panels;
+      read_panel_model(r, s.panel);
+      if (!r.has("/aero/k")) r.fail("/aero/k", "the reduced frequencies k = omega c_ref / (2V)");
+      s.k = r.numbers("/aero/k");
+    } else if (r.has("/aero/dlm")) {
       s.aero_source = AeroSource::dlm;
       if (!r.has("/aero/modes"))
         r.fail("/aero/modes", "a doublet-lattice source (`aero: dlm:`) needs the mode shapes file");

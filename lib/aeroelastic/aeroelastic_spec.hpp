@@ -21,6 +21,9 @@
 #include "asekit/aeroelastic/unit_system.hpp"
 #include "asekit/aeroelastic/wing_strips.hpp"
 #include "asekit/io/document.hpp"
+#include "asekit/io/mode_shapes.hpp"
+#include "asekit/panel/lifting_surface.hpp"
+#include "asekit/panel/point_modes.hpp"
 
 namespace ase {
 
@@ -37,6 +40,21 @@ enum class AeroSource {
   strip_theory,  ///< `aero: strip_theory:` Theodorsen strips over the beam or the section
   gaf_file,      ///< `aero: gaf:` a GAF source file (asekit GAF YAML, OUTPUT4, ...)
   dlm,           ///< `aero: {dlm: deck.bdf, modes: modes.f06}` the doublet lattice
+  panels,        ///< `aero: {panels: ..., modes: {points, shapes}}` the doublet lattice of
+                 ///< panels and mode shapes given in the file (docs/panel.md)
+};
+
+/// `aero: panels:` and `aero: modes:` at points, as read (the box layout, the splines of the
+/// modes to the boxes and the control surfaces' boxes are built by the builder).
+struct PanelSpec {
+  std::vector<LiftingPanel> panels;
+  std::vector<std::vector<int>> panel_points;  ///< per panel: the points its spline uses
+  std::vector<ControlSurface> controls;
+  PointModes modes;   ///< translations at the points
+  ModeShapes shapes;  ///< ids, frequencies and generalized masses of the modes
+  Symmetry symmetry = Symmetry::none;
+  double reference_chord = 0.0;
+  double gust_x0 = 0.0;
 };
 
 /// `structure: modal:`: diagonal (masses and frequencies, given or in a CSV modes table) or
@@ -88,7 +106,9 @@ struct AeroelasticSpec {
   AeroSource aero_source = AeroSource::strip_theory;
   std::filesystem::path gaf_file, dlm_deck, dlm_modes;  ///< resolved paths
   std::optional<double> mach;                           ///< `aero/mach`
-  std::vector<double> k;        ///< strip theory (required) or a DLM k list (empty: the deck's)
+  std::vector<double> k;        ///< strip theory and panels (required) or a deck's k list
+                                ///< (empty: the deck's MKAERO pairs)
+  PanelSpec panel;              ///< AeroSource::panels
   WingStripOptions strips;      ///< strip-theory settings (semichord, axis, hinge, gust, ...)
 
   FitOptions fit;
