@@ -3,13 +3,14 @@
 # PYTHONPATH=build/python imports it; cmake --install copies the package to site-packages.
 # NO_EXTRAS: no link-time optimization (it doubled the link time on the 2-core CI machine).
 pybind11_add_module(asekit_python MODULE NO_EXTRAS src/module.cpp src/models.cpp src/analysis.cpp
-                    src/studies.cpp)
+                    src/studies.cpp src/aero.cpp src/rotor.cpp)
 set_target_properties(asekit_python PROPERTIES
   OUTPUT_NAME _asekit
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python/asekit
   CXX_VISIBILITY_PRESET hidden)
 target_link_libraries(asekit_python PRIVATE asekit_io asekit_analysis asekit_reduce asekit_kinds
-                      asekit_control)
+                      asekit_control asekit_aero asekit_panel asekit_aeroelastic asekit_periodic
+                      asekit_rotor asekit_structure)
 
 # Pure-Python files beside the extension (copied again when they change).
 foreach(_f asekit/__init__.py asekit/__init__.pyi asekit/py.typed)

@@ -1,12 +1,9 @@
 // ase-fit: rational s-plane approximation of a GAF table (Roger or minimum state), with the
-// fit report. parse -> read_gaf_source -> fit_rational / optimize_lags -> write fit + CSVs.
+// fit report. parse -> run_fit (aero/fit_run.hpp) -> write fit + CSVs.
 #include <iostream>
 
 #include "asekit/aero/fit_file.hpp"
-#include "asekit/aero/fit_report.hpp"
-#include "asekit/aero/gaf_file.hpp"
-#include "asekit/aero/rational_fit.hpp"
-#include "asekit/core/error.hpp"
+#include "asekit/aero/fit_run.hpp"
 #include "asekit/io/number_format.hpp"
 #include "support/tool_main.hpp"
 
@@ -57,18 +54,10 @@ int main(int argc, char** argv) {
   app.add_option("--curves", curves, "data vs fit on a fine k grid, CSV");
   app.add_flag("-q,--quiet", quiet, "no summary on stdout");
   return tool::run(app, argc, argv, [&] {
-    const GafSet set = read_gaf_source(source);
-    GafTable table;
-    if (mach >= 0.0) {
-      table = set.at_mach(mach, GafInterpolation::linear);
-    } else if (set.tables.size() == 1) {
-      table = set.tables.front();
-    } else {
-      throw InputError(source + ": " + std::to_string(set.tables.size()) + " Mach numbers (" +
-                       format_double(set.min_mach()) + " to " + format_double(set.max_mach()) +
-                       "); choose one with --mach");
-    }
-    FitOptions o;
+    FitRun run;
+    run.source = source;
+    run.mach = mach;
+    FitOptions& o = run.options;
     o.method = fit_method_from_string(method);
     o.num_lags = num_lags;
     o.lags = lag_roots;
@@ -78,24 +67,20 @@ int main(int argc, char** argv) {
     o.exact_at_k = exact_at;
     o.use_a2 = !no_a2;
     o.normalize_elements = !no_normalize;
-    RationalFit fit;
-    std::string opt_note;
-    if (optimize) {
-      LagOptimizationOptions lo;
-      if (bounds.size() == 2) lo.lower = bounds[0], lo.upper = bounds[1];
-      const LagOptimizationResult r = optimize_lags(table, o, lo);
-      fit = r.fit;
-      o = r.options;
-      opt_note = "lag optimization: J " + format_double(r.initial_error) + " -> " +
-                 format_double(r.final_error) + " in " + std::to_string(r.evaluations) + " fits (" +
-                 r.status + ")";
-    } else {
-      fit = fit_rational(table, o);
-    }
-    const FitReport rep = make_fit_report(table, fit, o);
+    run.optimize_lags = optimize;
+    if (bounds.size() == 2) run.bounds.lower = bounds[0], run.bounds.upper = bounds[1];
+    const FitRunResult r = run_fit(run);
+    const RationalFit& fit = r.fit;
+    const FitReport& rep = r.report;
     write_rational_fit(fit, output, {source, rep.weighted_error, rep.max_normalized_error});
     if (!report.empty()) write_fit_report_csv(rep, report);
-    if (!curves.empty()) write_fit_curves_csv(table, fit, curves);
+    if (!curves.empty()) write_fit_curves_csv(r.table, fit, curves);
+    std::string opt_note;
+    if (r.optimization)
+      opt_note = "lag optimization: J " + format_double(r.optimization->initial_error) + " -> " +
+                 format_double(r.optimization->final_error) + " in " +
+                 std::to_string(r.optimization->evaluations) + " fits (" + r.optimization->status +
+                 ")";
     if (!quiet) {
       std::cout << output << ": " << to_string(fit.method) << " fit at Mach "
                 << format_double(fit.mach) << ", " << fit.num_modes() << " modes, "

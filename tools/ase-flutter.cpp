@@ -1,15 +1,10 @@
 // ase-flutter: V-g / V-f sweep of an aeroelastic model file by p-k on the tabulated GAFs or by
-// the eigenvalue sweep of the rational state-space model; the points and crossings tables
-// (aeroelastic/flutter_result.hpp) through tools/support/tool_output.hpp.
+// the eigenvalue sweep of the rational state-space model (aeroelastic/flutter_run.hpp); the
+// points and crossings tables through tools/support/tool_output.hpp.
 #include <iostream>
 
-#include "asekit/aeroelastic/aeroelastic_file.hpp"
-#include "asekit/aeroelastic/flight_parameters.hpp"
-#include "asekit/aeroelastic/pk_flutter.hpp"
-#include "asekit/core/error.hpp"
-#include "asekit/core/sweep_range.hpp"
+#include "asekit/aeroelastic/flutter_run.hpp"
 #include "asekit/io/number_format.hpp"
-#include "support/operating_overrides.hpp"
 #include "support/tool_main.hpp"
 #include "support/tool_output.hpp"
 
@@ -48,42 +43,11 @@ int main(int argc, char** argv) {
                  "air density (kg/m^3), the same as --at rho=...; default: the model's `density`");
   tool::add_output_options(app, out, "the points table (CSV default; JSON with the crossings)");
   return tool::run(app, argc, argv, [&] {
-    const SweepRange range = parse_sweep_range(sweep, false, "--sweep", "velocity");
-    // The swept parameter and the fixed ones are rows of the operating-point table
-    // (aeroelastic/flight_parameters.hpp), combined by its rules at every value.
-    const auto swept = flight_parameter_name(range.name);
-    if (!swept || (*swept != op::velocity && *swept != op::density && *swept != op::altitude))
-      throw InputError("--sweep: parameter '" + range.name +
-                       "', expected velocity (V), density (rho) or altitude");
-    const std::string param = *swept == op::velocity  ? "velocity"
-                              : *swept == op::density ? "density"
-                                                      : "altitude";
-    OperatingPoint fixed = parse_operating_point(at, "--at");
-    if (density > 0.0) {
-      if (fixed.get(op::density) || fixed.get("density"))
-        throw InputError("--density and --at rho both give the density; give one of them");
-      fixed.set(op::density, density);
-    }
-    const AeroelasticSetup s = read_aeroelastic_file(model);
-    ConditionSweep cs{param, range.values(),
-                      flight_condition_path(*swept, fixed, flight_defaults(s), model)};
-    // Bad combinations fail here, before the sweep; the density of a velocity sweep is
-    // reported when it is the same at every speed.
-    const FlightCondition first = cs.at(cs.values.front()), last = cs.at(cs.values.back());
-    const double rho = param == "velocity" && first.density == last.density ? first.density : -1.0;
-    PkOptions pk;
-    if (!interpolation.empty()) {
-      if (method != "pk") throw InputError("--interpolation applies to --method pk");
-      pk.interpolation = gaf_interpolation_from_string(interpolation);
-    }
-    const FlutterSweep r = method == "pk" ? pk_flutter(s.structure, s.gaf, cs, pk)
-                                          : ss_flutter(s.structure, s.fit, cs);
-    ResultDocument doc{
-        "ase-flutter", {{"method", method}, {"parameter", param}}, flutter_tables(r)};
-    if (rho > 0.0) doc.metadata.emplace_back("density", format_double(rho));
-    tool::write_output(out, doc, OutputFormat::csv);
+    const FlutterRunResult r =
+        run_flutter({model, sweep, at, method, interpolation, density, {}});
+    tool::write_output(out, r.document, OutputFormat::csv);
     if (!out.quiet)
-      for (const FlutterCrossing& c : r.crossings)
+      for (const FlutterCrossing& c : r.sweep.crossings)
         std::cerr << "ase-flutter: " << c.kind << " at " << c.param << " " << format_double(c.value)
                   << ", " << format_double(c.frequency_hz()) << " Hz (branch " << c.branch + 1
                   << ")\n";

@@ -1,15 +1,10 @@
 // ase-periodic: multi-blade coordinates, azimuth averaging, Floquet analysis and Campbell tables
-// of periodic (rotor) models. parse -> read -> lib/periodic -> write the model and the mode or
+// of periodic (rotor) models. parse -> periodic/periodic_run.hpp -> write the model and the mode or
 // Campbell table (core/result_table.hpp) through tools/support/tool_output.hpp.
 #include <iostream>
-#include <variant>
 
-#include "asekit/core/error.hpp"
 #include "asekit/io/model_file.hpp"
-#include "asekit/periodic/campbell_spec.hpp"
-#include "asekit/periodic/fourier.hpp"
-#include "asekit/periodic/mbc.hpp"
-#include "asekit/periodic/mode_table.hpp"
+#include "asekit/periodic/periodic_run.hpp"
 #include "support/tool_main.hpp"
 #include "support/tool_output.hpp"
 
@@ -30,55 +25,24 @@ void write_table(const Options& o, ResultTable t) {
   tool::write_output(o.table, {"ase-periodic", {}, {std::move(t)}}, OutputFormat::csv);
 }
 
-// A time-invariant model (one file, parked rotor, or no rotor at all).
-void run_time_invariant(const StateSpace& ss, const Options& o) {
-  const double psi = ss.operating_point().get(op::azimuth).value_or(0.0);
-  const double omega = ss.operating_point().get(op::rotor_speed).value_or(0.0);
-  const StateSpace model = o.do_mbc ? mbc(ss, psi, omega, o.blades) : ss;
-  if (!o.model_out.empty()) write_model(model, o.model_out);
-  if (o.do_average || o.do_floquet)
-    write_table(o, mode_table(eigen_modes(model, o.do_mbc ? "mbc-eigen" : "eigen")));
+void run_files(const Options& o) {
+  const PeriodicRunResult r = run_periodic(
+      {std::vector<fs::path>(o.files.begin(), o.files.end()), o.do_mbc, o.do_average,
+       o.do_floquet, o.blades, o.steps});
+  for (const auto& w : r.warnings) std::cerr << "ase-periodic: warning: " << w << "\n";
+  if (!o.model_out.empty()) write_model(r.model, o.model_out);
+  if (r.modes) write_table(o, *r.modes);
 }
 
-void run_periodic(const PeriodicStateSpace& p, const Options& o) {
-  const PeriodicStateSpace model = o.do_mbc ? mbc(p, o.blades) : p;
-  std::vector<ModeRow> rows;
-  std::optional<StateSpace> averaged;
-  if (o.do_average) {
-    AverageRule rule = AverageRule::fourier;
-    try {
-      require_even_azimuths(model.azimuths(), "rotating-frame average");
-    } catch (const InputError&) {
-      if (!o.do_mbc) throw;
-      rule = AverageRule::arithmetic;
-      std::cerr << "ase-periodic: warning: azimuths not evenly spaced; the MBC model is averaged "
-                   "arithmetically (exact only for an isotropic rotor)\n";
-    }
-    averaged = average(model, rule);
-    for (auto& r : eigen_modes(*averaged, o.do_mbc ? "mbc-average" : "rotating-average")) rows.push_back(r);
-  }
-  if (o.do_floquet) {
-    FloquetOptions fo;
-    fo.transition.steps = o.steps;
-    const FloquetResult f = floquet(model, fo);
-    for (auto& r : floquet_modes(f, model.reference().states(), o.do_mbc ? "floquet-mbc" : "floquet"))
-      rows.push_back(r);
-  }
-  if (!o.model_out.empty()) write_model(averaged ? AnyModel(*averaged) : AnyModel(model), o.model_out);
-  if (o.do_average || o.do_floquet) write_table(o, mode_table(rows));
-}
-
-void run_campbell(const Options& o) {
+void run_campbell_spec(const Options& o) {
   const bool progress = tool::progress_enabled(o.table.quiet);
-  const CampbellSpec spec = read_campbell_spec(o.campbell, [&](std::size_t i, std::size_t n) {
-    if (progress) std::cerr << "\rase-periodic: point " << i + 1 << "/" << n << (i + 1 == n ? "\n" : "") << std::flush;
-  });
-  CampbellOptions co;
-  co.num_blades = o.blades;
-  co.mac_threshold = spec.mac_threshold;
-  co.floquet = o.do_floquet;
-  co.floquet_options.transition.steps = o.steps;
-  write_table(o, campbell_table(campbell(spec.points, co), spec.parameter));
+  CampbellRun run{o.campbell, o.blades, o.do_floquet, o.steps, {}};
+  if (progress)
+    run.progress = [](std::size_t i, std::size_t n) {
+      std::cerr << "\rase-periodic: point " << i + 1 << "/" << n << (i + 1 == n ? "\n" : "")
+                << std::flush;
+    };
+  write_table(o, run_campbell(run));
 }
 
 }  // namespace
@@ -105,15 +69,9 @@ int main(int argc, char** argv) {
   return tool::run(app, argc, argv, [&] {
     if (!o.campbell.empty()) {
       if (!o.model_out.empty()) o.table.output = o.model_out;
-      run_campbell(o);
+      run_campbell_spec(o);
       return;
     }
-    if (o.files.empty()) throw InputError("no model file given (or use --campbell SPEC)");
-    if (!o.do_mbc && !o.do_floquet && !o.do_average)
-      throw InputError("nothing to do: give --mbc, --average and/or --floquet");
-    const AnyModel any = read_models(std::vector<fs::path>(o.files.begin(), o.files.end()));
-    if (const auto* p = std::get_if<PeriodicStateSpace>(&any); p && p->num_samples() > 1)
-      return run_periodic(*p, o);
-    run_time_invariant(as_state_space(any, o.files.front()), o);
+    run_files(o);
   });
 }

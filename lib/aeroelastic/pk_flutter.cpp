@@ -159,6 +159,7 @@ FlutterSweep pk_flutter(const ModalStructure& s, const GafTable& table, const Co
     for (std::size_t p = 0; p < velocities.size(); ++p) {
       est = solve_branch(c, fcs[p], est);
       out.eigenvalues(static_cast<Eigen::Index>(p), j) = est;
+      if (o.checkpoint) o.checkpoint();
     }
   }
   for (int j = 0; j < n; ++j)
@@ -176,6 +177,7 @@ FlutterSweep pk_flutter(const ModalStructure& s, const GafTable& table, const Co
       for (int it = 0; it < o.max_bisections && vb - va > o.bisection_tolerance * vb; ++it) {
         const double vm = 0.5 * (va + vb);
         sm = solve_branch(c, w.at(vm), sa);
+        if (o.checkpoint) o.checkpoint();
         if ((sm.real() < 0.0) == (la.real() < 0.0)) {
           va = vm;
           sa = sm;

@@ -27,6 +27,9 @@ struct PkOptions {
   double tolerance = 1e-10;           ///< on k, relative to max(k, 1e-3)
   double bisection_tolerance = 1e-9;  ///< on V, relative
   int max_bisections = 80;
+  /// Called after every branch solve of the sweep (may be empty); it may throw Cancelled
+  /// (core/cancellation.hpp) to stop the sweep.
+  std::function<void()> checkpoint;
 };
 
 /// p-k sweep over increasing airspeeds (m/s) at density rho (kg/m^3). k outside the table is

@@ -6,6 +6,7 @@
 #include <atomic>
 #include <mutex>
 
+#include "asekit/core/cancellation.hpp"
 #include "asekit/linalg/parallel_for.hpp"
 
 namespace ase {
@@ -20,6 +21,8 @@ std::vector<std::string> run_study_cases(std::size_t count,
   parallel_for(count, threads, [&](std::size_t i) {
     try {
       run_case(i);
+    } catch (const Cancelled&) {
+      throw;  // the caller stops the study (core/cancellation.hpp), not a failed case
     } catch (const std::exception& e) {
       errors[i] = e.what();
       if (errors[i].empty()) errors[i] = "unknown error";

@@ -84,7 +84,7 @@ class TuningTnlp : public Ipopt::TNLP {
                              Number, Number, Number, Number, Index, const Ipopt::IpoptData*,
                              Ipopt::IpoptCalculatedQuantities*) override {
     t_.iterate(iter);
-    return !t_.stalled();  // false stops Ipopt (User_Requested_Stop)
+    return !t_.stop();  // false stops Ipopt (User_Requested_Stop)
   }
   void finalize_solution(Ipopt::SolverReturn, Index, const Number*, const Number*, const Number*,
                          Index, const Number*, const Number*, Number, const Ipopt::IpoptData*,

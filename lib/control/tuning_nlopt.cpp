@@ -28,7 +28,7 @@ const TuningEvaluation& at(Context& c, unsigned n, const double* x) {
     c.cache = evaluate(c.pb, c.x, false, c.scale);
     c.t.record(c.x, c.cache, c.scale, false);
     c.t.iterate(c.t.result.evaluations);
-    if (c.opt && c.t.stalled()) nlopt_force_stop(c.opt);
+    if (c.opt && c.t.stop()) nlopt_force_stop(c.opt);
   }
   return c.cache;
 }
@@ -123,7 +123,7 @@ void run_nlopt(const TuningProblem& pb, const SolverOptions& o, double scale, Tr
     const nlopt_result r = local_run(c, o, x);
     last = result_text(r);
     if (r > 0) ++ok_runs;
-    if (t.stalled()) break;  // infeasible: further starts only repeat the stall
+    if (t.stop()) break;  // infeasible (further starts only repeat the stall) or cancelled
   }
   const char* name = o.kind == SolverKind::bobyqa ? "BOBYQA" : "COBYLA";
   t.result.success = ok_runs > 0 && t.best_violation <= 1e-6;

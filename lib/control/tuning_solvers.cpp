@@ -1,6 +1,7 @@
 #include "asekit/control/tuning_solvers.hpp"
 
 #include "asekit/control/tuning_solvers_detail.hpp"
+#include "asekit/core/cancellation.hpp"
 #include "asekit/core/error.hpp"
 #include "asekit/linalg/riccati.hpp"
 
@@ -45,7 +46,12 @@ bool Tracker::stalled() const {
 
 void Tracker::iterate(int iter) {
   iteration = iter;
-  if (options.progress) options.progress(iter, result.objective);
+  if (!options.progress || cancelled) return;
+  try {  // not through the optimizer's C code: the adapters stop it, solve() rethrows
+    options.progress(iter, result.objective);
+  } catch (const Cancelled&) {
+    cancelled = std::current_exception();
+  }
 }
 
 }  // namespace detail
@@ -69,7 +75,8 @@ TuningResult solve(const TuningProblem& problem, const SolverOptions& options) {
                     0,
                     std::numeric_limits<double>::infinity(),
                     0,
-                    false};
+                    false,
+                    {}};
   const auto names = problem.constraint_names();
   for (Eigen::Index i = 0; i < e0.constraints.size(); ++i)
     if (e0.constraints(i) > 0)
@@ -79,6 +86,7 @@ TuningResult solve(const TuningProblem& problem, const SolverOptions& options) {
     detail::run_ipopt(problem, options, scale, t);
   else
     detail::run_nlopt(problem, options, scale, t);
+  if (t.cancelled) std::rethrow_exception(t.cancelled);
   const bool stalled = t.stalled();
   const bool solver_infeasible = t.solver_infeasible;
   TuningResult r = std::move(t.result);

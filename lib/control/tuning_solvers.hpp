@@ -22,7 +22,8 @@ struct SolverOptions {
   int starts = 8;             ///< multistart: number of local runs (first from the start point)
   double start_spread = 0.5;  ///< multistart: relative perturbation of the start point
   unsigned seed = 1;
-  /// Called after every accepted iterate / evaluation (progress display); may be empty.
+  /// Called after every accepted iterate / evaluation (progress display); may be empty. It may
+  /// throw Cancelled (core/cancellation.hpp): the optimizer stops and solve() rethrows it.
   std::function<void(int iteration, double objective)> progress;
 };
 

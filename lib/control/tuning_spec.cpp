@@ -207,7 +207,11 @@ std::vector<Source> load_plants(const TuningSpec& spec, const ModelOpener& open_
 }  // namespace
 
 TuningSpec read_tuning_spec(const std::filesystem::path& path) {
-  const Document doc = Document::load(path);
+  return read_tuning_spec(Document::load(path));
+}
+
+TuningSpec read_tuning_spec(const Document& doc) {
+  const std::filesystem::path& path = doc.path();
   doc.require_kind("tuning", "a tuning file for ase-tune");
   const Node top = doc.root();
   check_keys(top);

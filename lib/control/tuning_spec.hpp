@@ -86,6 +86,10 @@ struct TuningSpec {
 ///   (`max_iterations`, `starts`, `gust/order`), an element naming an unknown signal.
 /// Cost: linear in the file size; no plant is read.
 TuningSpec read_tuning_spec(const std::filesystem::path& path);
+/// The same from a parsed document (Document::parse: a specification built in memory, e.g. a
+/// Python dict as JSON); relative file names resolve against the folder of doc.path(), the
+/// messages name doc.path() as the file.
+TuningSpec read_tuning_spec(const Document& doc);
 
 /// Opens a re-linearizable model file; `first_parameter` is the first parameter an operating
 /// point gives (kinds/model_kinds.hpp open_relinearizable has this signature).

@@ -37,6 +37,8 @@ __all__ = [
     "gust_rms", "lqr", "root_locus", "reduce", "to_abcd", "to_scipy",
     "Modes", "FrequencyResponse", "GustResult", "LqrResult", "RootLocus", "Reduction",
     "Tables", "root_locus_file", "root_locus_study", "gust", "gust_study", "tune", "linearize",
+    "GafTable", "RationalFit", "PeriodicResult", "read_gaf", "fit_gaf", "flutter", "dlm",
+    "periodic", "campbell", "trim", "simulate", "beam_modes",
 ]
 
 # ---- docstrings of the compiled classes and functions ------------------------------------------
@@ -474,8 +476,9 @@ def to_scipy(model, *, disturbances=True):
 
 class Tables:
     """Result of the tools' library calls (:func:`root_locus_file`, :func:`root_locus_study`,
-    :func:`gust`, :func:`gust_study`, :func:`tune`): the same tables ``ase-rlocus``,
-    ``ase-gust`` and ``ase-tune`` write (docs/tools.md, "Result tables").
+    :func:`gust`, :func:`gust_study`, :func:`tune`, :func:`flutter`, :func:`campbell`,
+    :func:`trim`, :func:`simulate`, :func:`beam_modes`): the same tables the tools write
+    (docs/tools.md, "Result tables"); ``warnings`` where the tool prints warnings.
 
     ``tables`` maps a table name to a dict of equal-length columns (NumPy float arrays for
     numeric columns, NaN for a missing value; lists for text), so
@@ -489,7 +492,7 @@ class Tables:
         self.metadata = dict(data["metadata"])
         self.tables = dict(data["tables"])
         self.units = dict(data["units"])
-        for k in ("success", "infeasible", "status"):
+        for k in ("success", "infeasible", "status", "warnings", "steps_accepted"):
             if k in data:
                 setattr(self, k, data[k])
 
@@ -548,12 +551,34 @@ def gust_study(path, *, threads=0):
     return Tables(_core._gust_study(str(path), int(threads)))
 
 
-def tune(path):
-    """Runs a tuning file as ``ase-tune TUNE`` does (control/tuning_spec.hpp) and returns its
-    report tables (plants, signals, poles, parameters, constraints) with ``success``,
-    ``infeasible`` and ``status``; the files the tuning file names (closed loops, history) are
-    written as by the tool."""
-    return Tables(_core._tune_file(str(path)))
+def tune(spec, *, base_dir=None):
+    """Runs a tuning specification as ``ase-tune TUNE`` does (control/tuning_spec.hpp) and
+    returns its report tables (plants, signals, poles, parameters, constraints) with
+    ``success``, ``infeasible`` and ``status``; the files the specification names (closed loops,
+    history) are written as by the tool.
+
+    spec: a tuning file (YAML or JSON, docs/control.md "Tuning file"), or the same content as a
+    dict; relative file names of a dict resolve against ``base_dir`` (default: the current
+    directory) and its messages name ``<base_dir>/<tuning dict>``. Ctrl-C stops the optimizer
+    (KeyboardInterrupt, no file written).
+
+    Example::
+
+        >>> spec = {"plants": [{"file": "plant.yaml"}], "measured": ["acc"],
+        ...         "inputs": ["force"], "performance": {"acc": 1.0}, "effort": {"force": 0.1}}
+        >>> r = asekit.tune(spec)
+        >>> r.success, r.tables["parameters"]
+    """
+    import json as _json
+    import os as _os
+    if isinstance(spec, dict):
+        base = _os.path.abspath(base_dir if base_dir is not None else _os.getcwd())
+        try:
+            text = _json.dumps(spec, indent=1, allow_nan=False)
+        except (TypeError, ValueError) as e:
+            raise InputError("tuning dict: %s" % e) from None
+        return Tables(_core._tune_spec(_os.path.join(base, "<tuning dict>"), text))
+    return Tables(_core._tune_spec(str(spec), ""))
 
 
 def linearize(path, *, at="", azimuths=0, finite_differences=False, direct_deflection=False,
@@ -577,3 +602,256 @@ def linearize(path, *, at="", azimuths=0, finite_differences=False, direct_defle
     for n in notes:
         _warnings.warn(n)
     return model
+
+
+# ---- aerodynamics: GAF tables, rational fits, flutter, doublet lattice ------------------------
+
+class GafTable(_Result):
+    """One Mach number of a GAF set (aero/gaf_table.hpp): ``mach``, ``k`` (reduced
+    frequencies), ``qhh`` (k x modes x modes, complex), ``qhc`` (k x modes x controls),
+    ``qhg`` (k x modes x gusts), ``mode_names``, ``control_names``, ``gust_names``,
+    ``reference_length``, ``reference`` ("semichord": k = omega b / V, or "chord": k = omega
+    c / 2V), ``semichord``, ``source``. ``to_dict()`` is the long table of Q_hh."""
+
+    _fields = ("mach", "k", "qhh", "qhc", "qhg", "mode_names", "control_names", "gust_names",
+               "reference_length", "reference", "semichord", "source")
+
+    def to_dict(self):
+        nk, n, _ = self.qhh.shape
+        kk, i, j = (a.ravel() for a in _np.meshgrid(_np.arange(nk), _np.arange(n),
+                                                    _np.arange(n), indexing="ij"))
+        q = self.qhh[kk, i, j]
+        return {"k": self.k[kk], "row": [self.mode_names[x] for x in i],
+                "column": [self.mode_names[x] for x in j], "real": q.real, "imag": q.imag}
+
+
+class RationalFit(_Result):
+    """Result of :func:`fit_gaf` (aero/rational_fit.hpp):
+    Q(p) ~ A0 + A1 p + A2 p^2 + D (pI - R)^-1 E p, p = s b / V.
+
+    Fields: ``method`` ("roger" or "minstate"), ``mach``, ``semichord``, ``A0``, ``A1``,
+    ``A2`` (modes x columns), ``lags``, ``lag_matrices`` (Roger: lags x modes x (modes +
+    controls)), ``gust_lags``, ``gust_lag_matrices``, ``D``, ``R``, ``E`` (the lag
+    realization, both methods), ``num_aero_states``, ``mode_names``, ``control_names``,
+    ``gust_names``, ``report`` (weighted_error, max_normalized_error, rms_normalized_error,
+    worst_element, elements: the per-element table of ``ase-fit --report``), ``table`` (the
+    :class:`GafTable` fitted), ``optimization`` (None, or initial_error, final_error,
+    evaluations, status of the lag optimization). ``to_dict()`` is the element table.
+    """
+
+    _fields = ("method", "mach", "semichord", "A0", "A1", "A2", "lags", "lag_matrices",
+               "gust_lags", "gust_lag_matrices", "D", "R", "E", "num_aero_states",
+               "mode_names", "control_names", "gust_names", "report", "table", "optimization")
+
+    def __init__(self, data):
+        super().__init__(data)
+        self.table = GafTable(self.table)
+
+    def evaluate(self, p):
+        """Q at the complex nondimensional Laplace variable p (modes x columns)."""
+        p = complex(p)
+        n = self.R.shape[0]
+        q = self.A0 + self.A1 * p + self.A2 * p * p
+        if n:
+            q = q + self.D @ _np.linalg.solve(p * _np.eye(n) - self.R, self.E) * p
+        return q
+
+    def at_k(self, k):
+        """Q at reduced frequency k (p = i k)."""
+        return self.evaluate(1j * float(k))
+
+    def to_dict(self):
+        return dict(self.report["elements"])
+
+
+def read_gaf(path):
+    """read_gaf(path) -> list of GafTable
+
+    Reads a GAF source as ``ase-fit`` and ``ase-flutter`` do (aero/gaf_file.hpp: YAML data,
+    strip theory, Nastran OUTPUT4 through a YAML wrapper), one :class:`GafTable` per Mach.
+
+    Example::
+
+        >>> t = asekit.read_gaf("models/typical_section/typical_section_gaf.yaml")[0]
+        >>> t.k, t.qhh[0]
+    """
+    return [GafTable(t) for t in _core._read_gaf(str(path))]
+
+
+def fit_gaf(source, *, method="roger", lags=4, lag_rule="roger", gust_lags=None,
+            optimize_lags=False, lag_bounds=None, exact_at=None, use_a2=True,
+            exact_at_zero=True, normalize=True, mach=None, output=None):
+    """Rational function approximation of a GAF table (``ase-fit``, aero/fit_run.hpp):
+    Roger's form (``method="roger"``) or Karpel's minimum state (``"minstate"``).
+
+    lags: the number of lag roots placed by ``lag_rule`` ("roger": k_max/i, "karpel"), or the
+    lag roots themselves (a list, > 0, in units of k). gust_lags: separate roots of the gust
+    columns. optimize_lags: optimize the roots (NLopt BOBYQA) within ``lag_bounds`` = (lower,
+    upper). The fit is exact at k = 0 unless ``exact_at_zero=False``; ``exact_at`` adds one
+    tabulated k; ``use_a2=False`` drops the apparent-mass term; ``normalize`` weights elements by
+    1/max|Q_ij|. mach: required when the source has several Mach numbers. output: also write the
+    fit file (YAML) as ``ase-fit -o`` does. Raises InputError for bad options or sources.
+
+    Example::
+
+        >>> f = asekit.fit_gaf("models/typical_section/typical_section_gaf.yaml", lags=4)
+        >>> f.report["weighted_error"], f.at_k(0.5)
+    """
+    if isinstance(lags, (int, _np.integer)):
+        num, roots = int(lags), []
+    else:
+        num, roots = 4, [float(x) for x in lags]
+    return RationalFit(_core._fit_gaf(
+        str(source), method, num, roots, lag_rule,
+        [] if gust_lags is None else [float(x) for x in gust_lags], bool(optimize_lags),
+        [] if lag_bounds is None else [float(x) for x in lag_bounds],
+        -1.0 if exact_at is None else float(exact_at), bool(use_a2), bool(exact_at_zero),
+        bool(normalize), -1.0 if mach is None else float(mach),
+        "" if output is None else str(output)))
+
+
+def flutter(model, sweep, *, at="", method="pk", interpolation="", density=None):
+    """Flutter sweep of an aeroelastic model file (``ase-flutter``, aeroelastic/flutter_run.hpp):
+    p-k on the tabulated GAFs (``method="pk"``) or the eigenvalue sweep of the rational model
+    (``"ss"``).
+
+    sweep: ``"velocity=START:STEP:STOP"`` (m/s), ``density=...`` (kg/m^3) or ``altitude=...``
+    (m, ISA); at: the fixed flight-condition values (``"altitude=3000"``, ``"V=150"``);
+    interpolation (p-k): "spline" (default) or "linear"; density: as ``at="rho=..."``.
+    Returns :class:`Tables` ``points`` (velocity, branch, freq_hz, freq_damped_hz, damping,
+    real, imag) and ``crossings`` (flutter / divergence). Ctrl-C stops the sweep.
+
+    Example::
+
+        >>> r = asekit.flutter("models/goland_wing/aeroelastic.yaml", "velocity=60:5:200")
+        >>> r.tables["crossings"]["value"]
+    """
+    return Tables(_core._flutter_file(str(model), sweep, at, method, interpolation,
+                                      -1.0 if density is None else float(density)))
+
+
+def dlm(deck, modes, *, mach=None, k=None, kernel="quartic", integrals="desmarais", threads=0,
+        gust=True, output=None):
+    """Generalized aerodynamic forces by the doublet-lattice method (``ase-dlm``,
+    panel/dlm_gaf.hpp): Q(k, M) = Phi^T S D(k, M)^-1 (W1 + i k W2) Phi, k = omega REFC / (2V).
+
+    deck: Nastran bulk data (CAERO1, PAERO1, SPLINE1/2, SET1, AESURF, AELIST, AERO, MKAERO1/2);
+    modes: mode shapes (.f06, .pch or CSV). mach and k (lists, together) replace the deck's
+    MKAERO pairs; kernel "quartic" or "parabolic"; integrals "desmarais" or "laschka";
+    gust=False drops the gust column. output: also write the GAF file (YAML + CSV) as
+    ``ase-dlm -o`` does. Returns a list of :class:`GafTable`, one per Mach. Ctrl-C stops it.
+
+    Example::
+
+        >>> g = asekit.dlm("wing.bdf", "wing.f06", mach=[0.0, 0.7], k=[0.001, 0.1, 0.5])
+        >>> g[0].qhh.shape
+    """
+    return [GafTable(t) for t in _core._dlm_file(
+        str(deck), str(modes), [] if mach is None else [float(x) for x in _np.atleast_1d(mach)],
+        [] if k is None else [float(x) for x in _np.atleast_1d(k)], kernel, integrals,
+        int(threads), bool(gust), "" if output is None else str(output))]
+
+
+# ---- periodic and rotor models -------------------------------------------------------------------
+
+class PeriodicResult(_Result):
+    """Result of :func:`periodic`: ``model`` (what ``ase-periodic -o`` writes: the averaged
+    :class:`StateSpace` with ``average``, else the MBC periodic model), ``modes`` (a
+    :class:`Tables` with the mode table ``modes``: mode, freq_hz, damping, method,
+    dominant_dofs, real, imag; None without average or floquet), ``warnings``."""
+
+    _fields = ("model", "modes", "warnings")
+
+    def to_dict(self):
+        return self.modes.to_dict() if self.modes is not None else {}
+
+
+def periodic(files, *, mbc=False, average=False, floquet=False, blades=0, steps=360):
+    """Multi-blade coordinates, azimuth averaging and Floquet analysis (``ase-periodic``,
+    periodic/periodic_run.hpp).
+
+    files: a periodic model file or the OpenFAST .lin files of one operating point (a list).
+    mbc: the multi-blade coordinate transformation (rotating signals need blade tags; blades 0
+    = the largest blade index); average: the constant-coefficient approximation (in the MBC
+    frame with mbc); floquet: Floquet analysis with ``steps`` azimuth steps. Returns a
+    :class:`PeriodicResult`.
+
+    Example::
+
+        >>> r = asekit.periodic(["ws.1.lin", "ws.2.lin", "ws.3.lin"], mbc=True, average=True)
+        >>> r.model, r.modes.tables["modes"]["freq_hz"]
+    """
+    if isinstance(files, (str, bytes)) or not hasattr(files, "__iter__"):
+        files = [files]
+    model, modes, warnings = _core._periodic_files([str(f) for f in files], bool(mbc),
+                                                   bool(average), bool(floquet), int(blades),
+                                                   int(steps))
+    if modes is not None:
+        modes = Tables(modes)
+    return PeriodicResult({"model": model, "modes": modes, "warnings": list(warnings)})
+
+
+def campbell(spec, *, blades=0, floquet=False, steps=360):
+    """Campbell table (``ase-periodic --campbell SPEC``, docs/periodic.md): the modes of every
+    operating point of the spec (MBC and averaged, optionally Floquet), tracked by MAC. Returns
+    :class:`Tables` ``campbell`` (track, the parameter, method, freq_hz, damping, mac,
+    low_confidence, dominant_dofs, real, imag).
+
+    Example::
+
+        >>> c = asekit.campbell("campbell.yaml")
+        >>> c.tables["campbell"]["freq_hz"]
+    """
+    return Tables(_core._campbell_file(str(spec), int(blades), bool(floquet), int(steps)))
+
+
+def trim(model, *, at=None, harmonics=2):
+    """Trims a rotor model file (``ase-trim``, rotor/trim_report.hpp): the periodic orbit and the
+    trim variables meeting the model's period-averaged targets. at: operating-point overrides
+    as a dict (``{"rotor_speed": 30.0, "advance_ratio": 0.2}``); harmonics: of each
+    displacement state. Returns the report :class:`Tables` with ``warnings`` (airfoil tables
+    left). Raises NumericalError when the trim does not converge.
+
+    Example::
+
+        >>> r = asekit.trim("models/rotor_forward_flight/rotor.yaml")
+        >>> r.tables
+    """
+    return Tables(_core._trim_file(str(model), at, int(harmonics)))
+
+
+def simulate(model, time, *, output_step=0.0, inputs=None, at=None, from_trim=True):
+    """Nonlinear time simulation of a rotor model file from its trim (``ase-simulate``,
+    rotor/rotor_simulation.hpp). time: simulated time (s); output_step: output interval (0: 1/72
+    revolution); inputs: steps from t = 0 added to the trim controls and disturbances, a dict
+    (``{"theta0": 0.01}``); at: operating-point overrides (dict); from_trim=False starts from
+    zero states and the file's controls. Returns :class:`Tables` ``history`` (time, the states,
+    the outputs) with ``steps_accepted``.
+
+    Example::
+
+        >>> h = asekit.simulate("models/rotor_flap_hover/rotor.yaml", 2.0, inputs={"theta0": 0.01})
+        >>> h.tables["history"]["time"]
+    """
+    return Tables(_core._simulate_file(str(model), float(time), float(output_step), inputs, at,
+                                       bool(from_trim)))
+
+
+def beam_modes(model, *, sweep="", rotor_speed=None, count=None, method="auto", export=None,
+               threads=0):
+    """Natural modes and fan plots of a structure (beam) model file (``ase-beam``,
+    structure/structural_report.hpp): frequencies, mode types (flap, lag, torsion, axial,
+    coupled) and participation; ``sweep="rotor_speed=0:2:50"`` (rad/s) gives the fan plot
+    with modes tracked by MAC. rotor_speed overrides the file's; count: modes (default: the
+    file's); method "auto", "dense" or "sparse"; export: also write the modal model. Returns
+    :class:`Tables` ``modes`` with ``warnings``.
+
+    Example::
+
+        >>> r = asekit.beam_modes("models/uniform_blade/uniform_blade.yaml")
+        >>> r.tables["modes"]["freq_hz"]
+    """
+    return Tables(_core._beam_file(str(model), sweep,
+                                   None if rotor_speed is None else float(rotor_speed),
+                                   None if count is None else int(count), method,
+                                   "" if export is None else str(export), int(threads)))

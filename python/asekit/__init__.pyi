@@ -223,3 +223,99 @@ def reduce(model: StateSpace, *, order: int | None = ..., tolerance: float | Non
            method: str = ..., alpha: float | None = ...) -> Reduction: ...
 def to_abcd(model: StateSpace | SecondOrderModel) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray]: ...
 def to_scipy(model: StateSpace | SecondOrderModel, *, disturbances: bool = ...) -> Any: ...
+
+# ---- the tools' library calls (tables of core/result_table.hpp) ----------------------------
+
+Column = Union[FloatArray, list[Any]]
+
+class Tables:
+    tool: str
+    metadata: dict[str, str]
+    tables: dict[str, dict[str, Column]]
+    units: dict[str, dict[str, str]]
+    success: bool          # tune
+    infeasible: bool       # tune
+    status: str            # tune
+    warnings: list[str]    # trim, beam_modes
+    steps_accepted: int    # simulate
+    def to_dict(self) -> dict[str, Column]: ...
+    def __getitem__(self, name: str) -> dict[str, Column]: ...
+
+def root_locus_file(model: Path, sweep: str, *, feedback: str = ..., at: str = ...,
+                    logarithmic: bool = ..., continuation: bool = ..., track: int = ...,
+                    threads: int = ..., zeros: bool = ...) -> Tables: ...
+def root_locus_study(path: Path, *, threads: int = ...) -> Tables: ...
+def gust(plant: Path, *, at: str = ..., outputs: str = ..., gust_input: str = ...,
+         exclude_states: str = ..., spectrum: str = ..., scale_length: float = ...,
+         sigma: float = ..., velocity: float = ..., covariance: bool = ..., discrete: bool = ...,
+         gradients: str = ..., u_ref: float = ..., altitude: float = ...) -> Tables: ...
+def gust_study(path: Path, *, threads: int = ...) -> Tables: ...
+def tune(spec: Path | Mapping[str, Any], *, base_dir: Path | None = ...) -> Tables: ...
+def linearize(path: Path, *, at: str = ..., azimuths: int = ..., finite_differences: bool = ...,
+              direct_deflection: bool = ..., open_loop: bool = ...) -> StateSpace | PeriodicStateSpace: ...
+
+class GafTable(_Result):
+    mach: float
+    k: FloatArray
+    qhh: ComplexArray       # k x modes x modes
+    qhc: ComplexArray       # k x modes x controls
+    qhg: ComplexArray       # k x modes x gusts
+    mode_names: list[str]
+    control_names: list[str]
+    gust_names: list[str]
+    reference_length: float
+    reference: str
+    semichord: float
+    source: str
+
+class RationalFit(_Result):
+    method: str
+    mach: float
+    semichord: float
+    A0: FloatArray
+    A1: FloatArray
+    A2: FloatArray
+    lags: FloatArray
+    lag_matrices: FloatArray
+    gust_lags: FloatArray
+    gust_lag_matrices: FloatArray
+    D: FloatArray
+    R: FloatArray
+    E: FloatArray
+    num_aero_states: int
+    mode_names: list[str]
+    control_names: list[str]
+    gust_names: list[str]
+    report: dict[str, Any]
+    table: GafTable
+    optimization: dict[str, Any] | None
+    def evaluate(self, p: complex) -> ComplexArray: ...
+    def at_k(self, k: float) -> ComplexArray: ...
+
+class PeriodicResult(_Result):
+    model: Model
+    modes: Tables | None
+    warnings: list[str]
+
+def read_gaf(path: Path) -> list[GafTable]: ...
+def fit_gaf(source: Path, *, method: str = ..., lags: int | Sequence[float] = ...,
+            lag_rule: str = ..., gust_lags: Sequence[float] | None = ...,
+            optimize_lags: bool = ..., lag_bounds: tuple[float, float] | None = ...,
+            exact_at: float | None = ..., use_a2: bool = ..., exact_at_zero: bool = ...,
+            normalize: bool = ..., mach: float | None = ...,
+            output: Path | None = ...) -> RationalFit: ...
+def flutter(model: Path, sweep: str, *, at: str = ..., method: str = ...,
+            interpolation: str = ..., density: float | None = ...) -> Tables: ...
+def dlm(deck: Path, modes: Path, *, mach: ArrayLike | None = ..., k: ArrayLike | None = ...,
+        kernel: str = ..., integrals: str = ..., threads: int = ..., gust: bool = ...,
+        output: Path | None = ...) -> list[GafTable]: ...
+def periodic(files: Path | Sequence[Path], *, mbc: bool = ..., average: bool = ...,
+             floquet: bool = ..., blades: int = ..., steps: int = ...) -> PeriodicResult: ...
+def campbell(spec: Path, *, blades: int = ..., floquet: bool = ..., steps: int = ...) -> Tables: ...
+def trim(model: Path, *, at: Mapping[str, float] | None = ..., harmonics: int = ...) -> Tables: ...
+def simulate(model: Path, time: float, *, output_step: float = ...,
+             inputs: Mapping[str, float] | None = ..., at: Mapping[str, float] | None = ...,
+             from_trim: bool = ...) -> Tables: ...
+def beam_modes(model: Path, *, sweep: str = ..., rotor_speed: float | None = ...,
+               count: int | None = ..., method: str = ..., export: Path | None = ...,
+               threads: int = ...) -> Tables: ...

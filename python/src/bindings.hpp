@@ -10,6 +10,7 @@
 #include <string>
 
 #include "asekit/core/operating_point.hpp"
+#include "asekit/core/result_table.hpp"
 #include "asekit/core/signal.hpp"
 #include "asekit/core/state_space.hpp"
 
@@ -42,8 +43,16 @@ ase::OperatingPoint to_operating_point(const py::handle& obj);
 /// A comma-separated selection (str) or a list of names as one selection text.
 std::string selection_text(const py::handle& obj);
 
+/// A result table as a dict of equal-length columns (NumPy float arrays for numeric columns,
+/// NaN for a missing number; lists otherwise); a ResultDocument as {"tool", "metadata",
+/// "tables", "units"} (python/src/studies.cpp).
+py::dict table_to_dict(const ase::ResultTable& t);
+py::dict document_to_dict(const ase::ResultDocument& d);
+
 void bind_models(py::module_& m);
 void bind_analysis(py::module_& m);
 void bind_studies(py::module_& m);
+void bind_aero(py::module_& m);
+void bind_rotor(py::module_& m);
 
 }  // namespace asepy

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "bindings.hpp"
+#include "asekit/core/cancellation.hpp"
 #include "asekit/core/error.hpp"
 
 namespace asepy {
@@ -224,6 +225,8 @@ PYBIND11_MODULE(_asekit, m) {
   py::register_exception_translator([](std::exception_ptr p) {
     try {
       if (p) std::rethrow_exception(p);
+    } catch (const ase::Cancelled& e) {  // a hook outside run_interruptible: still Ctrl-C
+      PyErr_SetString(PyExc_KeyboardInterrupt, e.what());
     } catch (const ase::NumericalError& e) {
       PyErr_SetString(numerical, e.what());
     } catch (const ase::InputError& e) {
@@ -237,4 +240,6 @@ PYBIND11_MODULE(_asekit, m) {
   asepy::bind_models(m);
   asepy::bind_analysis(m);
   asepy::bind_studies(m);
+  asepy::bind_aero(m);
+  asepy::bind_rotor(m);
 }

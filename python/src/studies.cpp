@@ -16,12 +16,13 @@
 #include "asekit/kinds/model_linearization.hpp"
 #include "asekit/kinds/root_locus_study.hpp"
 #include "bindings.hpp"
+#include "interrupt.hpp"
 
 namespace asepy {
 
-namespace {
-
 using namespace pybind11::literals;
+
+namespace {
 
 bool numeric_column(const ase::ResultTable& t, std::size_t j) {
   for (const auto& row : t.rows) {
@@ -30,6 +31,8 @@ bool numeric_column(const ase::ResultTable& t, std::size_t j) {
   }
   return true;
 }
+
+}  // namespace
 
 py::dict table_to_dict(const ase::ResultTable& t) {
   py::dict columns;
@@ -79,6 +82,8 @@ py::dict document_to_dict(const ase::ResultDocument& d) {
                   "units"_a = units);
 }
 
+namespace {
+
 py::dict root_locus_file(const std::string& model, const std::string& sweep, bool logarithmic,
                          const std::string& feedback, const std::string& at, bool continuation,
                          int track, int threads, bool zeros) {
@@ -92,21 +97,16 @@ py::dict root_locus_file(const std::string& model, const std::string& sweep, boo
   q.options.track = track;
   q.options.threads = threads;
   q.options.zeros = zeros;
-  ase::RootLocusResult r;
-  {
-    py::gil_scoped_release release;
-    r = ase::root_locus(q);
-  }
-  return document_to_dict(r.document);
+  return document_to_dict(run_interruptible([&](const Interrupt& stop) {
+    q.options.progress = [&stop](std::size_t, std::size_t) { stop.check(); };
+    return ase::root_locus(q).document;
+  }));
 }
 
 py::dict root_locus_study_file(const std::string& file, int threads) {
-  ase::RootLocusStudyResult r;
-  {
-    py::gil_scoped_release release;
-    r = ase::root_locus_study(file, threads);
-  }
-  return document_to_dict(r.document);
+  return document_to_dict(run_interruptible([&](const Interrupt& stop) {
+    return ase::root_locus_study(file, threads, [&stop](int, int) { stop.check(); }).document;
+  }));
 }
 
 py::dict gust_file(const std::string& plant, const std::string& at, const std::string& outputs,
@@ -138,33 +138,35 @@ py::dict gust_file(const std::string& plant, const std::string& at, const std::s
 }
 
 py::dict gust_study_file(const std::string& file, int threads) {
-  ase::ResultDocument d;
-  {
-    py::gil_scoped_release release;
-    d = ase::run_gust_study_file(file, {}, threads);
-  }
-  return document_to_dict(d);
+  return document_to_dict(run_interruptible([&](const Interrupt& stop) {
+    return ase::run_gust_study_file(file, {}, threads, [&stop](int, int) { stop.check(); });
+  }));
 }
 
-py::dict tune_file(const std::string& file) {
-  ase::ResultDocument d;
-  bool success = false, infeasible = false;
-  std::string status;
-  {
-    py::gil_scoped_release release;
-    const auto study = ase::build_tuning_study(ase::read_tuning_spec(file),
-                                                        ase::open_relinearizable);
-    const auto r = ase::solve(study.problem, study.solver);
+// A tuning specification (a file, or a dict as JSON text with `name` standing for the file),
+// built, solved, its files written and reported as ase-tune does.
+py::dict tune_spec(const std::string& file, const std::string& json_text) {
+  struct Tuned {
+    ase::ResultDocument doc;
+    bool success = false, infeasible = false;
+    std::string status;
+  };
+  const Tuned t = run_interruptible([&](const Interrupt& stop) {
+    const ase::TuningSpec spec =
+        json_text.empty()
+            ? ase::read_tuning_spec(file)
+            : ase::read_tuning_spec(ase::Document::parse(json_text, file, ase::Document::Syntax::json));
+    const auto study = ase::build_tuning_study(spec, ase::open_relinearizable);
+    auto options = study.solver;
+    options.progress = [&stop](int, double) { stop.check(); };
+    const auto r = ase::solve(study.problem, options);
     ase::write_tuning_files(study, r);
-    d = ase::tuning_report(study, &r);
-    success = r.success;
-    infeasible = r.infeasible;
-    status = r.status;
-  }
-  py::dict out = document_to_dict(d);
-  out["success"] = success;
-  out["infeasible"] = infeasible;
-  out["status"] = status;
+    return Tuned{ase::tuning_report(study, &r), r.success, r.infeasible, r.status};
+  });
+  py::dict out = document_to_dict(t.doc);
+  out["success"] = t.success;
+  out["infeasible"] = t.infeasible;
+  out["status"] = t.status;
   return out;
 }
 
@@ -198,7 +200,7 @@ void bind_studies(py::module_& m) {
         "exclude_states"_a, "spectrum"_a, "scale_length"_a, "sigma"_a, "velocity"_a, "covariance"_a,
         "discrete"_a, "gradients"_a, "u_ref"_a, "altitude"_a);
   m.def("_gust_study", &gust_study_file, "file"_a, "threads"_a);
-  m.def("_tune_file", &tune_file, "file"_a);
+  m.def("_tune_spec", &tune_spec, "file"_a, "json_text"_a);
   m.def("_linearize_file", &linearize_file, "path"_a, "at"_a, "azimuths"_a, "finite_differences"_a,
         "direct_deflection"_a, "open_loop"_a);
 }

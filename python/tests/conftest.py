@@ -43,3 +43,25 @@ def run_tool_json(name, *args):
 def two_dof():
     import asekit
     return asekit.load_state_space(TWO_DOF)
+
+
+def assert_same_tables(result, tool_json, rtol=0.0):
+    """Every table and column of an asekit.Tables equals the tool's JSON document: numbers
+    identical (rtol=0; NaN for the tool's null), texts equal."""
+    import numpy as np
+    assert set(result.tables) == set(tool_json["tables"]), (set(result.tables),
+                                                            set(tool_json["tables"]))
+    for name, table in result.tables.items():
+        rows = tool_json["tables"][name]["rows"]
+        for col, values in table.items():
+            want = [row[col] for row in rows]
+            assert len(values) == len(want), "%s.%s" % (name, col)
+            if isinstance(values, np.ndarray):
+                want = np.array([np.nan if w is None else w for w in want], dtype=float)
+                if rtol == 0.0:
+                    np.testing.assert_array_equal(values, want, err_msg="%s.%s" % (name, col))
+                else:
+                    np.testing.assert_allclose(values, want, rtol=rtol,
+                                               err_msg="%s.%s" % (name, col))
+            else:
+                assert list(values) == want, "%s.%s" % (name, col)

@@ -87,3 +87,28 @@ def test_linearize_is_the_tool_plant():
     assert isinstance(rotor, asekit.PeriodicStateSpace)
     with pytest.raises(asekit.InputError, match="apply to rotor models"):
         asekit.linearize(GOLAND, azimuths=8)
+
+
+def test_tune_takes_the_specification_as_a_dict():
+    import yaml
+    d = out_dir("tune_dict")
+    spec = yaml.safe_load((SOURCE_DIR / "examples" / "tune" / "tune.yaml").read_text())
+    spec["plants"][0]["file"] = str(TWO_DOF)
+    spec["history"] = "history.csv"
+    from_dict = asekit.tune(spec, base_dir=d)
+    assert from_dict.success, from_dict.status
+    assert (d / "history.csv").exists()  # relative names resolve against base_dir
+    (d / "file").mkdir()
+    (d / "file" / "tune.json").write_text(__import__("json").dumps(spec))
+    from_file = asekit.tune(d / "file" / "tune.json")
+    for name, table in from_file.tables.items():
+        for col, values in table.items():
+            if isinstance(values, np.ndarray):
+                np.testing.assert_array_equal(from_dict.tables[name][col], values)
+            else:
+                assert list(from_dict.tables[name][col]) == list(values)
+    bad = dict(spec, performance={"nosuch": 1.0})
+    with pytest.raises(asekit.InputError, match="nosuch"):
+        asekit.tune(bad, base_dir=d)
+    with pytest.raises(asekit.InputError, match="tuning dict"):
+        asekit.tune(dict(spec, solver={"tolerance": float("nan")}), base_dir=d)
