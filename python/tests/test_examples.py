@@ -36,3 +36,23 @@ def test_gust_study_example_writes_its_table_and_plots():
         table = list(csv.DictReader(f))
     assert [float(r["rms"]) for r in table] == [r["rms"] for r in rows]
     assert np.count_nonzero(locus.crossings["direction"] > 0) >= 1
+
+
+def test_tune_loop_example_retunes_with_each_constraint():
+    mod = load_example("tune_loop")
+    out = OUT / "tune_loop"
+    zetas = (0.05, 0.1, 0.15, 0.25)
+    rows = mod.main(out, zetas)
+    assert [r["zeta_min"] for r in rows] == list(zetas)
+    for name in ("tune_loop.csv", "tune_loop.png"):
+        assert (out / name).stat().st_size > 0
+    # Every tuned loop meets its requirement (up to the smooth damping bound's slack, rho = 100)
+    # and a stiffer requirement never lowers the optimal cost (the feasible set shrinks); a
+    # requirement no gain in the bounds meets is reported with the constraint's name.
+    ok = [r for r in rows if r["success"]]
+    assert [r["zeta_min"] for r in ok] == list(zetas[:3])
+    for r in ok:
+        assert r["min_damping"] >= r["zeta_min"] - 1e-3
+    assert "nominal: damping" in rows[-1]["status"]
+    costs = [r["cost"] for r in ok]
+    assert all(b >= a * (1 - 1e-6) for a, b in zip(costs, costs[1:]))

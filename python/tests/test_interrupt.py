@@ -13,8 +13,9 @@ from conftest import SOURCE_DIR
 
 TS_MODEL = SOURCE_DIR / "models" / "typical_section" / "aeroelastic.yaml"
 
-# A p-k sweep over many speeds: minutes of work uninterrupted; the interrupt comes after DELAY s.
-LONG_SWEEP = "velocity=40:0.0002:160"
+# A p-k sweep over 300000 speeds below flutter (about a minute of work uninterrupted); the
+# interrupt comes after DELAY s.
+LONG_SWEEP = "velocity=40:0.0002:100"
 DELAY = 0.3
 
 
