@@ -43,8 +43,7 @@ int main(int argc, char** argv) {
                  "air density (kg/m^3), the same as --at rho=...; default: the model's `density`");
   tool::add_output_options(app, out, "the points table (CSV default; JSON with the crossings)");
   return tool::run(app, argc, argv, [&] {
-    const FlutterRunResult r =
-        run_flutter({model, sweep, at, method, interpolation, density, {}});
+    const FlutterRunResult r = run_flutter({model, sweep, at, method, interpolation, density, {}});
     tool::write_output(out, r.document, OutputFormat::csv);
     if (!out.quiet)
       for (const FlutterCrossing& c : r.sweep.crossings)

@@ -26,9 +26,9 @@ void write_table(const Options& o, ResultTable t) {
 }
 
 void run_files(const Options& o) {
-  const PeriodicRunResult r = run_periodic(
-      {std::vector<fs::path>(o.files.begin(), o.files.end()), o.do_mbc, o.do_average,
-       o.do_floquet, o.blades, o.steps});
+  const PeriodicRunResult r =
+      run_periodic({std::vector<fs::path>(o.files.begin(), o.files.end()), o.do_mbc, o.do_average,
+                    o.do_floquet, o.blades, o.steps});
   for (const auto& w : r.warnings) std::cerr << "ase-periodic: warning: " << w << "\n";
   if (!o.model_out.empty()) write_model(r.model, o.model_out);
   if (r.modes) write_table(o, *r.modes);

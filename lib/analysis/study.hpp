@@ -16,8 +16,9 @@ namespace ase {
 /// (linalg/parallel_for.hpp: 0 = every core, never more than `count`, BLAS single-threaded
 /// meanwhile); cases are handed out in order, one at a time. An exception derived
 /// from std::exception thrown by case i is caught and its what() returned in errors[i] (empty
-/// for cases that succeeded); Cancelled (core/cancellation.hpp) is rethrown instead. `progress(done, total)` is called under a lock after each case
-/// (may be empty). run_case must only write to the result slot of its own case.
+/// for cases that succeeded); Cancelled (core/cancellation.hpp) is rethrown instead.
+/// `progress(done, total)` is called under a lock after each case (may be empty). run_case must
+/// only write to the result slot of its own case.
 std::vector<std::string> run_study_cases(std::size_t count,
                                          const std::function<void(std::size_t)>& run_case,
                                          int threads = 0,

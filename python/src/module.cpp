@@ -5,9 +5,9 @@
 
 #include <cmath>
 
-#include "bindings.hpp"
 #include "asekit/core/cancellation.hpp"
 #include "asekit/core/error.hpp"
+#include "bindings.hpp"
 
 namespace asepy {
 

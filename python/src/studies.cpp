@@ -152,10 +152,10 @@ py::dict tune_spec(const std::string& file, const std::string& json_text) {
     std::string status;
   };
   const Tuned t = run_interruptible([&](const Interrupt& stop) {
-    const ase::TuningSpec spec =
-        json_text.empty()
-            ? ase::read_tuning_spec(file)
-            : ase::read_tuning_spec(ase::Document::parse(json_text, file, ase::Document::Syntax::json));
+    const ase::TuningSpec spec = json_text.empty()
+                                     ? ase::read_tuning_spec(file)
+                                     : ase::read_tuning_spec(ase::Document::parse(
+                                           json_text, file, ase::Document::Syntax::json));
     const auto study = ase::build_tuning_study(spec, ase::open_relinearizable);
     auto options = study.solver;
     options.progress = [&stop](int, double) { stop.check(); };
