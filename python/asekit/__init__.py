@@ -38,7 +38,7 @@ __all__ = [
     "Modes", "FrequencyResponse", "GustResult", "LqrResult", "RootLocus", "Reduction",
     "Tables", "root_locus_file", "root_locus_study", "gust", "gust_study", "tune", "linearize",
     "GafTable", "RationalFit", "PeriodicResult", "read_gaf", "fit_gaf", "flutter", "dlm",
-    "periodic", "campbell", "trim", "simulate", "beam_modes",
+    "periodic", "campbell", "trim", "simulate", "beam_modes", "set_progress",
 ]
 
 # ---- docstrings of the compiled classes and functions ------------------------------------------
@@ -89,6 +89,20 @@ PeriodicStateSpace.__doc__ = """Periodic model sampled over one revolution.
 PeriodicStateSpace(samples, azimuths, rotor_speed): ``samples[k]`` is the StateSpace at azimuth
 ``azimuths[k]`` (rad, increasing, in [0, 2 pi)); rotor_speed in rad/s.
 """
+
+def set_progress(on):
+    """set_progress(on)
+
+    Progress of the long calls (sweeps, studies, DLM pairs, Campbell points, tuning iterations)
+    on ``sys.stderr`` as one updated line (``asekit: study cases 12/40``): True shows it, False
+    hides it, None (the default) shows it when ``sys.stderr`` is a terminal, as the tools do.
+
+    Example::
+
+        >>> asekit.set_progress(False)
+    """
+    _core.set_progress(on)
+
 
 def load(path):
     """load(path) -> StateSpace | SecondOrderModel | PeriodicStateSpace

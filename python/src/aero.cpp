@@ -157,7 +157,7 @@ py::dict fit_gaf(const std::string& source, const std::string& method, int num_l
 
 py::dict flutter_file(const std::string& model, const std::string& sweep, const std::string& at,
                       const std::string& method, const std::string& interpolation, double density) {
-  return document_to_dict(run_interruptible([&](const Interrupt& stop) {
+  return document_to_dict(run_interruptible("flutter sweep", [&](const Interrupt& stop) {
     ase::FlutterRun run{
         model, sweep, at, method, interpolation, density, [&stop] { stop.check(); }};
     return ase::run_flutter(run).document;
@@ -168,7 +168,7 @@ py::list dlm_file(const std::string& deck, const std::string& modes_file,
                   const std::vector<double>& machs, const std::vector<double>& ks,
                   const std::string& kernel, const std::string& integrals, int threads, bool gust,
                   const std::string& output) {
-  const ase::GafSet set = run_interruptible([&](const Interrupt& stop) {
+  const ase::GafSet set = run_interruptible("(Mach, k) pairs", [&](const Interrupt& stop) {
     const ase::NastranAeroModel aero = ase::read_nastran_aero_model(deck);
     const ase::ModeShapes modes = ase::read_mode_shapes(modes_file);
     const ase::DlmModel model = ase::nastran_dlm_model(aero, modes, gust);
@@ -183,7 +183,8 @@ py::list dlm_file(const std::string& deck, const std::string& modes_file,
     o.kernel = ase::dlm_kernel_from_string(kernel);
     o.integrals = ase::kernel_integrals_from_string(integrals);
     o.threads = threads;
-    ase::GafSet s = ase::dlm_gaf_set(model, pairs, o, [&stop](int, int) { stop.check(); });
+    ase::GafSet s =
+        ase::dlm_gaf_set(model, pairs, o, [&stop](int done, int total) { stop.step(done, total); });
     if (!output.empty()) ase::write_gaf_set(s, output);
     return s;
   });

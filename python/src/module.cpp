@@ -8,6 +8,7 @@
 #include "asekit/core/cancellation.hpp"
 #include "asekit/core/error.hpp"
 #include "bindings.hpp"
+#include "interrupt.hpp"
 
 namespace asepy {
 
@@ -237,6 +238,10 @@ PYBIND11_MODULE(_asekit, m) {
       PyErr_SetString(error, e.what());
     }
   });
+  m.def(
+      "set_progress",
+      [](py::object on) { asepy::progress_mode() = on.is_none() ? -1 : (on.cast<bool>() ? 1 : 0); },
+      py::arg("on"));
   asepy::bind_models(m);
   asepy::bind_analysis(m);
   asepy::bind_studies(m);

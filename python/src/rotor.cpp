@@ -73,9 +73,10 @@ py::tuple periodic_files(const std::vector<std::string>& files, bool mbc, bool a
 }
 
 py::dict campbell_file(const std::string& spec, int blades, bool floquet, int steps) {
-  return document_to_dict(run_interruptible([&](const Interrupt& stop) {
-    ase::CampbellRun run{spec, blades, floquet, steps,
-                         [&stop](std::size_t, std::size_t) { stop.check(); }};
+  return document_to_dict(run_interruptible("Campbell points read", [&](const Interrupt& stop) {
+    ase::CampbellRun run{spec, blades, floquet, steps, [&stop](std::size_t i, std::size_t n) {
+                           stop.step(static_cast<long long>(i) + 1, static_cast<long long>(n));
+                         }};
     return ase::ResultDocument{"ase-periodic", {}, {ase::run_campbell(run)}};
   }));
 }

@@ -97,15 +97,19 @@ py::dict root_locus_file(const std::string& model, const std::string& sweep, boo
   q.options.track = track;
   q.options.threads = threads;
   q.options.zeros = zeros;
-  return document_to_dict(run_interruptible([&](const Interrupt& stop) {
-    q.options.progress = [&stop](std::size_t, std::size_t) { stop.check(); };
+  return document_to_dict(run_interruptible("root-locus points", [&](const Interrupt& stop) {
+    q.options.progress = [&stop](std::size_t done, std::size_t total) {
+      stop.step(static_cast<long long>(done), static_cast<long long>(total));
+    };
     return ase::root_locus(q).document;
   }));
 }
 
 py::dict root_locus_study_file(const std::string& file, int threads) {
-  return document_to_dict(run_interruptible([&](const Interrupt& stop) {
-    return ase::root_locus_study(file, threads, [&stop](int, int) { stop.check(); }).document;
+  return document_to_dict(run_interruptible("study cases", [&](const Interrupt& stop) {
+    return ase::root_locus_study(file, threads,
+                                 [&stop](int done, int total) { stop.step(done, total); })
+        .document;
   }));
 }
 
@@ -138,8 +142,9 @@ py::dict gust_file(const std::string& plant, const std::string& at, const std::s
 }
 
 py::dict gust_study_file(const std::string& file, int threads) {
-  return document_to_dict(run_interruptible([&](const Interrupt& stop) {
-    return ase::run_gust_study_file(file, {}, threads, [&stop](int, int) { stop.check(); });
+  return document_to_dict(run_interruptible("study cases", [&](const Interrupt& stop) {
+    return ase::run_gust_study_file(file, {}, threads,
+                                    [&stop](int done, int total) { stop.step(done, total); });
   }));
 }
 
@@ -151,14 +156,14 @@ py::dict tune_spec(const std::string& file, const std::string& json_text) {
     bool success = false, infeasible = false;
     std::string status;
   };
-  const Tuned t = run_interruptible([&](const Interrupt& stop) {
+  const Tuned t = run_interruptible("tuning iteration", [&](const Interrupt& stop) {
     const ase::TuningSpec spec = json_text.empty()
                                      ? ase::read_tuning_spec(file)
                                      : ase::read_tuning_spec(ase::Document::parse(
                                            json_text, file, ase::Document::Syntax::json));
     const auto study = ase::build_tuning_study(spec, ase::open_relinearizable);
     auto options = study.solver;
-    options.progress = [&stop](int, double) { stop.check(); };
+    options.progress = [&stop](int iteration, double) { stop.step(iteration, 0); };
     const auto r = ase::solve(study.problem, options);
     ase::write_tuning_files(study, r);
     return Tuned{ase::tuning_report(study, &r), r.success, r.infeasible, r.status};

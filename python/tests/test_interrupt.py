@@ -38,3 +38,20 @@ def test_ctrl_c_stops_a_long_flutter_sweep_promptly():
     assert elapsed < DELAY + 5.0
     r = asekit.flutter(TS_MODEL, "velocity=40:4:160")
     assert len(r.tables["points"]["velocity"]) > 0
+
+
+GOLAND = SOURCE_DIR / "models" / "goland_wing" / "aeroelastic.yaml"
+
+
+def test_progress_goes_to_stderr_when_asked(capsys):
+    try:
+        asekit.set_progress(True)
+        asekit.root_locus_file(GOLAND, "V=100:1:180", at="altitude=0", threads=1)
+        err = capsys.readouterr().err
+        assert "\rasekit: root-locus points " in err and "/81" in err, err[-200:]
+        assert err.endswith("\n")
+        asekit.set_progress(False)
+        asekit.root_locus_file(GOLAND, "V=100:1:180", at="altitude=0", threads=1)
+        assert capsys.readouterr().err == ""
+    finally:
+        asekit.set_progress(None)
