@@ -1,14 +1,10 @@
 // ase-dlm: generalized aerodynamic forces by the doublet-lattice method from a Nastran bulk-data
-// deck and mode shapes. parse -> read_nastran_aero_model + read_mode_shapes -> nastran_dlm_model
-// -> dlm_gaf_set / dlm_generalized_forces -> write_gaf_set or write_op4.
+// deck and mode shapes. parse -> dlm_setup (panel/dlm_run.hpp) -> dlm_gaf_set /
+// dlm_generalized_forces -> write_gaf_set or write_op4.
 #include <iostream>
 
-#include "asekit/aero/gaf_file.hpp"
-#include "asekit/core/error.hpp"
-#include "asekit/io/mode_shapes.hpp"
-#include "asekit/io/number_format.hpp"
 #include "asekit/io/op4.hpp"
-#include "asekit/panel/nastran_aero_model.hpp"
+#include "asekit/panel/dlm_run.hpp"
 #include "support/tool_main.hpp"
 
 int main(int argc, char** argv) {
@@ -45,20 +41,11 @@ int main(int argc, char** argv) {
   app.add_option("-o,--output", output, "GAF file (.yaml) or QHH matrices (.op4)")->required();
   app.add_flag("-q,--quiet", quiet, "no progress or summary");
   return tool::run(app, argc, argv, [&] {
-    const NastranAeroModel aero = read_nastran_aero_model(deck);
-    const ModeShapes modes = read_mode_shapes(modes_file);
-    const DlmModel model = nastran_dlm_model(aero, modes, !no_gust);
-    std::vector<MachK> pairs = aero.mach_k;
-    if (machs.empty() != ks.empty())
-      throw InputError("--mach and --k go together (found only " +
-                       std::string(machs.empty() ? "--k" : "--mach") + ")");
-    if (!machs.empty()) pairs = mkaero_pairs(machs, ks);
-    if (pairs.empty())
-      throw InputError(deck + ": no MKAERO1/MKAERO2 card; give the pairs with --mach and --k");
-    DlmOptions o;
-    o.kernel = dlm_kernel_from_string(kernel);
-    o.integrals = kernel_integrals_from_string(integrals);
-    o.threads = threads;
+    const DlmSetup setup =
+        dlm_setup({deck, modes_file, machs, ks, kernel, integrals, threads, !no_gust});
+    const DlmModel& model = setup.model;
+    const std::vector<MachK>& pairs = setup.pairs;
+    const DlmOptions& o = setup.options;
     const bool progress = tool::progress_enabled(quiet);
     if (progress)
       for (const std::string& w : model.warnings) std::cerr << "ase-dlm: warning: " << w << "\n";

@@ -1,5 +1,5 @@
 // The library calls behind ase-fit (aero/fit_run.hpp), ase-flutter (aeroelastic/flutter_run.hpp)
-// and ase-dlm (panel/nastran_aero_model.hpp, panel/dlm_gaf.hpp), and the GAF reader they share.
+// and ase-dlm (panel/dlm_run.hpp, panel/dlm_gaf.hpp), and the GAF reader they share.
 // Sweeps run through run_interruptible (Ctrl-C).
 
 #include "asekit/aero/fit_file.hpp"
@@ -7,10 +7,7 @@
 #include "asekit/aero/gaf_file.hpp"
 #include "asekit/aeroelastic/flutter_run.hpp"
 #include "asekit/core/error.hpp"
-#include "asekit/io/mode_shapes.hpp"
-#include "asekit/panel/aic.hpp"
-#include "asekit/panel/dlm_gaf.hpp"
-#include "asekit/panel/nastran_aero_model.hpp"
+#include "asekit/panel/dlm_run.hpp"
 #include "bindings.hpp"
 #include "interrupt.hpp"
 
@@ -169,22 +166,10 @@ py::list dlm_file(const std::string& deck, const std::string& modes_file,
                   const std::string& kernel, const std::string& integrals, int threads, bool gust,
                   const std::string& output) {
   const ase::GafSet set = run_interruptible("(Mach, k) pairs", [&](const Interrupt& stop) {
-    const ase::NastranAeroModel aero = ase::read_nastran_aero_model(deck);
-    const ase::ModeShapes modes = ase::read_mode_shapes(modes_file);
-    const ase::DlmModel model = ase::nastran_dlm_model(aero, modes, gust);
-    std::vector<ase::MachK> pairs = aero.mach_k;
-    if (machs.empty() != ks.empty())
-      throw ase::InputError("mach and k go together (found only " +
-                            std::string(machs.empty() ? "k" : "mach") + ")");
-    if (!machs.empty()) pairs = ase::mkaero_pairs(machs, ks);
-    if (pairs.empty())
-      throw ase::InputError(deck + ": no MKAERO1/MKAERO2 card; give the pairs with mach and k");
-    ase::DlmOptions o;
-    o.kernel = ase::dlm_kernel_from_string(kernel);
-    o.integrals = ase::kernel_integrals_from_string(integrals);
-    o.threads = threads;
-    ase::GafSet s =
-        ase::dlm_gaf_set(model, pairs, o, [&stop](int done, int total) { stop.step(done, total); });
+    const ase::DlmSetup d =
+        ase::dlm_setup({deck, modes_file, machs, ks, kernel, integrals, threads, gust});
+    ase::GafSet s = ase::dlm_gaf_set(d.model, d.pairs, d.options,
+                                     [&stop](int done, int total) { stop.step(done, total); });
     if (!output.empty()) ase::write_gaf_set(s, output);
     return s;
   });
