@@ -5,8 +5,10 @@
 
 #include <cmath>
 
-#include "bindings.hpp"
+#include "asekit/core/cancellation.hpp"
 #include "asekit/core/error.hpp"
+#include "bindings.hpp"
+#include "interrupt.hpp"
 
 namespace asepy {
 
@@ -224,6 +226,8 @@ PYBIND11_MODULE(_asekit, m) {
   py::register_exception_translator([](std::exception_ptr p) {
     try {
       if (p) std::rethrow_exception(p);
+    } catch (const ase::Cancelled& e) {  // a hook outside run_interruptible: still Ctrl-C
+      PyErr_SetString(PyExc_KeyboardInterrupt, e.what());
     } catch (const ase::NumericalError& e) {
       PyErr_SetString(numerical, e.what());
     } catch (const ase::InputError& e) {
@@ -234,7 +238,13 @@ PYBIND11_MODULE(_asekit, m) {
       PyErr_SetString(error, e.what());
     }
   });
+  m.def(
+      "set_progress",
+      [](py::object on) { asepy::progress_mode() = on.is_none() ? -1 : (on.cast<bool>() ? 1 : 0); },
+      py::arg("on"));
   asepy::bind_models(m);
   asepy::bind_analysis(m);
   asepy::bind_studies(m);
+  asepy::bind_aero(m);
+  asepy::bind_rotor(m);
 }
