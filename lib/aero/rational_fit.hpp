@@ -106,7 +106,8 @@ struct RationalFit {
 /// Fits one table. Roger fits are linear least squares per element with equality constraints;
 /// minimum-state fits alternate between D and E (Karpel 1982; Tiffany & Adams, NASA TP-2776).
 /// @throws InputError for lag roots <= 0, an exact_at_k that is not a table k, or a singular
-///   fit (too few reduced frequencies for the unknowns); the message gives the counts.
+///   fit (too few reduced frequencies for the unknowns); the message gives the counts;
+///   NumericalError when a fitted coefficient is not finite (an ill-conditioned fit).
 RationalFit fit_rational(const GafTable& table, const FitOptions& options);
 
 /// Weighted fit error J = sum_ij w_ij^2 sum_l w_l^2 |Q_fit(ik_l) - Q(ik_l)|^2 (the objective of

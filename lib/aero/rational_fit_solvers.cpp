@@ -5,6 +5,7 @@
 #include "asekit/aero/detail/constrained_lsq.hpp"
 #include "asekit/aero/rational_fit.hpp"
 #include "asekit/core/error.hpp"
+#include "asekit/core/finite_result.hpp"
 #include "asekit/io/number_format.hpp"
 
 namespace ase {
@@ -520,6 +521,18 @@ RationalFit fit_rational(const GafTable& t, const FitOptions& o) {
     f.lags = p.lags;
     f.lags.insert(f.lags.end(), glags.begin(), glags.end());
   }
+  // An ill-conditioned least-squares problem (tabulated values near overflow, lags spanning
+  // many decades) can give non-finite coefficients: a numerical failure of the fit, never NaN
+  // in a fit file.
+  const std::string step =
+      "rational fit (" + to_string(o.method) + ", Mach " + format_double(t.mach) + ")";
+  for (const auto& [m, name] :
+       {std::pair{&f.A0, "A0"}, {&f.A1, "A1"}, {&f.A2, "A2"}, {&f.D, "D"}, {&f.E, "E"}})
+    require_finite_result(*m, step, name);
+  for (std::size_t l = 0; l < f.lag_matrices.size(); ++l)
+    require_finite_result(f.lag_matrices[l], step, "lag matrix " + std::to_string(l + 1));
+  for (std::size_t l = 0; l < f.gust_lag_matrices.size(); ++l)
+    require_finite_result(f.gust_lag_matrices[l], step, "gust lag matrix " + std::to_string(l + 1));
   return f;
 }
 

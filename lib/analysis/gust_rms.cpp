@@ -8,6 +8,7 @@
 #include "asekit/analysis/gust_plant.hpp"
 #include "asekit/analysis/gust_statistics.hpp"
 #include "asekit/core/error.hpp"
+#include "asekit/core/finite_result.hpp"
 #include "asekit/linalg/lyapunov.hpp"
 
 namespace ase {
@@ -34,6 +35,8 @@ Method method_from_string(std::string_view text) {
 void fill_statistics(MethodResult& r, const GustPlant& plant, const Matrix& covariance,
                      const Vector& rate_variance, double sigma_w) {
   const int ny = plant.num_outputs();
+  const std::string step = "gust response (" + r.method + ")";
+  require_finite_result(covariance, step, "output covariance");
   r.covariance = 0.5 * (covariance + covariance.transpose());
   r.correlation = Matrix::Zero(ny, ny);
   r.outputs.resize(static_cast<std::size_t>(ny));
@@ -45,8 +48,14 @@ void fill_statistics(MethodResult& r, const GustPlant& plant, const Matrix& cova
     o.abar = o.rms / sigma_w;
     o.rate_rms = std::isinf(rate_variance(i)) ? rate_variance(i)
                                               : std::sqrt(std::max(0.0, rate_variance(i)));
+    require_finite_result(o.rms, step, "rms of output '" + o.name + "'");
+    // n0 = sigma_y' / (2 pi sigma_y) (Rice) is 0/0 for an output the gust does not reach (the
+    // row of an excluded rigid-body state, say): left missing (NaN, written as an empty field or
+    // null) and named by zero_outputs(), never a NaN computed from finite values.
     o.n0 = o.rms > 0 ? o.rate_rms / (2.0 * std::numbers::pi * o.rms)
                      : std::numeric_limits<double>::quiet_NaN();
+    if (o.rms > 0 && std::isnan(o.n0))
+      require_finite_result(o.n0, step, "n0 of output '" + o.name + "'");
   }
   for (int i = 0; i < ny; ++i)
     for (int j = 0; j < ny; ++j) {
@@ -55,6 +64,13 @@ void fill_statistics(MethodResult& r, const GustPlant& plant, const Matrix& cova
       r.correlation(i, j) =
           s > 0 ? r.covariance(i, j) / s : std::numeric_limits<double>::quiet_NaN();
     }
+}
+
+std::vector<std::string> zero_outputs(const MethodResult& r) {
+  std::vector<std::string> names;
+  for (const auto& o : r.outputs)
+    if (!(o.rms > 0)) names.push_back(o.name);
+  return names;
 }
 
 namespace {

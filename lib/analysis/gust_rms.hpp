@@ -49,7 +49,7 @@ struct OutputStatistics {
   double rms = 0;       ///< sigma_y
   double abar = 0;      ///< sigma_y / sigma_w
   double rate_rms = 0;  ///< sigma_y' (unit of y per s); +inf when y' is white
-  double n0 = 0;        ///< Hz; +inf when y' is white
+  double n0 = 0;        ///< Hz; +inf when y' is white; NaN (missing) when rms = 0
 };
 
 struct MethodResult {
@@ -63,6 +63,11 @@ struct MethodResult {
   int evaluations = 0;    ///< frequency-response evaluations (frequency path)
   bool converged = true;  ///< frequency path reached the tolerance
 };
+
+/// Outputs the gust does not reach (rms exactly 0: the row of an excluded state, an unexcited
+/// channel): their n0 and correlations are 0/0 and left missing; tools name them in a note.
+/// Any other non-finite statistic is a NumericalError naming the step (core/finite_result.hpp).
+std::vector<std::string> zero_outputs(const MethodResult& r);
 
 struct GustResult {
   Turbulence turbulence;

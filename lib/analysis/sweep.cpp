@@ -9,11 +9,13 @@
 #include <numeric>
 #include <optional>
 
-#include "asekit/linalg/parallel_for.hpp"
 #include "asekit/analysis/detail/sweep_values.hpp"
 #include "asekit/core/error.hpp"
-#include "asekit/linalg/blas_threads.hpp"
+#include "asekit/core/finite_result.hpp"
 #include "asekit/core/frequency_damping.hpp"
+#include "asekit/io/number_format.hpp"
+#include "asekit/linalg/blas_threads.hpp"
+#include "asekit/linalg/parallel_for.hpp"
 
 namespace ase {
 
@@ -90,6 +92,10 @@ class Engine {
       throw DimensionError("sweep: A(" + std::to_string(p) + ") has " + std::to_string(A.rows()) +
                            " states, the first point had " + std::to_string(n_));
     }
+    // A(p) that overflows (a huge gain on a badly scaled plant) is a failed point of the
+    // sweep, named by its parameter value, not bad input "A(2,1) is Inf".
+    require_finite_result(
+        A, "eigenvalue sweep: state matrix at parameter value " + format_double(p), "A");
     Point pt;
     pt.p = p;
     // Eigenvalues only (about 2x cheaper than with vectors); eigenvectors of single eigenvalues

@@ -11,10 +11,12 @@
 #include <optional>
 
 #include "asekit/analysis/assignment.hpp"
-#include "asekit/linalg/parallel_for.hpp"
 #include "asekit/analysis/detail/shift_invert.hpp"
 #include "asekit/analysis/detail/sweep_values.hpp"
 #include "asekit/core/error.hpp"
+#include "asekit/core/finite_result.hpp"
+#include "asekit/io/number_format.hpp"
+#include "asekit/linalg/parallel_for.hpp"
 
 namespace ase {
 namespace {
@@ -93,6 +95,8 @@ class Tracker {
       throw DimensionError("tracked sweep: A(" + std::to_string(p) + ") has " +
                            std::to_string(A.rows()) + " states, the first point had " +
                            std::to_string(n_));
+    require_finite_result(
+        A, "tracked eigenvalue sweep: state matrix at parameter value " + format_double(p), "A");
     ++evaluations_;
     return A;
   }

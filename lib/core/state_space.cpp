@@ -4,6 +4,7 @@
 #include <cstring>
 
 #include "asekit/core/error.hpp"
+#include "asekit/core/finite_result.hpp"
 
 namespace ase {
 
@@ -36,6 +37,46 @@ void require_finite(const Matrix& m, std::string_view name) {
         throw InputError(std::string(name) + "(" + std::to_string(i + 1) + "," +
                          std::to_string(j + 1) + ") is " + (std::isnan(m(i, j)) ? "NaN" : "Inf") +
                          ", expected a finite number");
+}
+
+namespace {
+const char* const result_hint =
+    " (the computation overflowed or divided by zero; check the model's scaling and for "
+    "singular or zero matrices)";
+
+[[noreturn]] void non_finite_result(std::string_view step, std::string what, bool nan) {
+  throw NumericalError(std::string(step) + ": " + what + " is " + (nan ? "NaN" : "Inf") +
+                       result_hint);
+}
+
+bool is_nan(double v) { return std::isnan(v); }
+bool is_nan(std::complex<double> v) { return std::isnan(v.real()) || std::isnan(v.imag()); }
+bool finite(double v) { return std::isfinite(v); }
+bool finite(std::complex<double> v) { return std::isfinite(v.real()) && std::isfinite(v.imag()); }
+
+template <class M>
+void check_result(const M& m, std::string_view step, std::string_view name) {
+  for (Eigen::Index j = 0; j < m.cols(); ++j)
+    for (Eigen::Index i = 0; i < m.rows(); ++i)
+      if (!finite(m(i, j)))
+        non_finite_result(
+            step,
+            std::string(name) + "(" + std::to_string(i + 1) + "," + std::to_string(j + 1) + ")",
+            is_nan(m(i, j)));
+}
+}  // namespace
+
+void require_finite_result(const Matrix& m, std::string_view step, std::string_view name) {
+  check_result(m, step, name);
+}
+void require_finite_result(const ComplexMatrix& m, std::string_view step, std::string_view name) {
+  check_result(m, step, name);
+}
+void require_finite_result(double v, std::string_view step, std::string_view name) {
+  if (!finite(v)) non_finite_result(step, std::string(name), is_nan(v));
+}
+void require_finite_result(std::complex<double> v, std::string_view step, std::string_view name) {
+  if (!finite(v)) non_finite_result(step, std::string(name), is_nan(v));
 }
 
 StateSpace::StateSpace(Matrix A, Matrix B, Matrix G, Matrix C, Matrix D, Matrix H,

@@ -68,6 +68,17 @@ const std::vector<TableColumn>& continuous_columns() {
   return c;
 }
 
+std::string joined(const std::vector<std::string>& names) {
+  std::string s;
+  for (const auto& n : names) s += (s.empty() ? "" : ", ") + n;
+  return s;
+}
+
+std::string zero_output_note(const std::vector<std::string>& names) {
+  return "identically zero output(s) (rms 0, the gust does not reach them): " + joined(names) +
+         "; their n0 is left empty (0/0)";
+}
+
 std::vector<TableCell> continuous_cells(const GustResult& r, std::size_t i) {
   const auto& p = r.primary().outputs[i];
   return {p.name,
@@ -94,12 +105,6 @@ void add_notes(ResultDocument& doc, const std::vector<std::string>& notes) {
     seen.push_back(n);
     doc.metadata.emplace_back(seen.size() == 1 ? "note" : "note_" + std::to_string(seen.size()), n);
   }
-}
-
-std::string joined(const std::vector<std::string>& names) {
-  std::string s;
-  for (const auto& n : names) s += (s.empty() ? "" : ", ") + n;
-  return s;
 }
 
 std::vector<double> parse_gradients(const std::string& list) {
@@ -152,6 +157,8 @@ ResultDocument continuous(const GustRunSpec& s, const StateSpace& sys, const Gus
     for (double d : r.rms_relative_difference) m = std::max(m, d);
     doc.metadata.emplace_back("max_rms_rel_diff", text(m));
   }
+  if (const auto zero = zero_outputs(r.primary()); !zero.empty())
+    notes.push_back(zero_output_note(zero));
   ResultTable rms("rms", continuous_columns());
   for (std::size_t i = 0; i < r.primary().outputs.size(); ++i) {
     rms.add_row(continuous_cells(r, i));
@@ -387,6 +394,10 @@ ResultDocument run_gust_study_file(const std::filesystem::path& file, GustRunSpe
       continue;
     }
     const auto& r = *outcomes[k].result;
+    if (const auto zero = zero_outputs(r.primary()); !zero.empty()) {
+      const std::string note = zero_output_note(zero);
+      if (std::find(notes.begin(), notes.end(), note) == notes.end()) notes.push_back(note);
+    }
     for (std::size_t i = 0; i < r.primary().outputs.size(); ++i) {
       std::vector<TableCell> row = base;
       for (auto& v : continuous_cells(r, i)) row.push_back(std::move(v));

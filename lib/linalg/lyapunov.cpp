@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "asekit/core/error.hpp"
+#include "asekit/core/finite_result.hpp"
 #include "asekit/core/state_space.hpp"
 
 extern "C" {
@@ -112,6 +113,8 @@ LyapunovResult solve_lyapunov(const Eigen::MatrixXd& A, const Eigen::MatrixXd& Q
   }
   if (info == n + 1) r.status = LyapunovStatus::perturbed;
   unscale_symmetric(c, r.scale);
+  // SLICOT keeps scale * X finite; X itself overflows for a nearly singular op(A) with a large Q.
+  require_finite_result(c, "Lyapunov solve (SB03MD, scale " + std::to_string(r.scale) + ")", "X");
   r.X = std::move(c);
   if (options.estimate_separation) {
     r.separation = sep;
@@ -186,6 +189,7 @@ OutputCovarianceResult output_covariance(const Eigen::MatrixXd& A, const Eigen::
   const Eigen::MatrixXd CV = C * V;
   r.P = CV * Y * CV.transpose();
   r.P = 0.5 * (r.P + r.P.transpose()).eval();
+  require_finite_result(r.P, "output covariance (Lyapunov solve, SB03MY)", "P");
   // Residual S^T Y + Y S + b b^T = M^T + M + b b^T with M = Y S: S is quasi-triangular, so
   // M = Y triu(S) (DTRMM, n^3 flops) plus the 2 x 2 blocks' subdiagonal entries.
   Eigen::MatrixXd M = Y;

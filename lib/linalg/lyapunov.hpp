@@ -58,7 +58,8 @@ struct LyapunovResult {
 /// (continuous) or lambda_i lambda_j != 1 (discrete).
 ///
 /// @throws DimensionError when A is not square or Q does not match it.
-/// @throws InputError when A or Q hold NaN/Inf.
+/// @throws InputError when A or Q hold NaN/Inf; NumericalError when X overflows (a nearly
+/// singular op(A) with a large Q: SLICOT's scale keeps scale * X finite, X is not).
 LyapunovResult solve_lyapunov(const Eigen::MatrixXd& A, const Eigen::MatrixXd& Q,
                               LyapunovForm form = LyapunovForm::controllability,
                               TimeBase time = TimeBase::continuous,
@@ -84,7 +85,7 @@ struct OutputCovarianceResult {
 /// skips SB03MD's two n x n congruence transformations (MB01RD) of the right-hand side and of
 /// the solution: about 20% less work at n = 1000 than solve_lyapunov() followed by C X C^T.
 /// @throws DimensionError when A is not square or B, C do not match it.
-/// @throws InputError when A, B or C hold NaN/Inf.
+/// @throws InputError when A, B or C hold NaN/Inf; NumericalError when P overflows.
 OutputCovarianceResult output_covariance(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
                                          const Eigen::MatrixXd& C);
 

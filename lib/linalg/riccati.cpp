@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "asekit/core/error.hpp"
+#include "asekit/core/finite_result.hpp"
 #include "asekit/core/state_space.hpp"
 
 extern "C" {
@@ -96,6 +97,7 @@ RiccatiResult solve_care(const Eigen::MatrixXd& A, const Eigen::MatrixXd& G,
     return r;
   }
   r.X = 0.5 * (x + x.transpose());
+  require_finite_result(r.X, "Riccati solve (SB02MD)", "X");
   r.closed_loop_eigenvalues.resize(n);
   for (int i = 0; i < n; ++i)
     r.closed_loop_eigenvalues(i) = {wr[static_cast<std::size_t>(i)],
@@ -125,9 +127,10 @@ LqrResult lqr(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::M
   const Eigen::MatrixXd RinvBt = llt.solve(B.transpose());
   LqrResult out;
   out.riccati = solve_care(A, B * RinvBt, Q);
-  if (out.riccati.ok())
+  if (out.riccati.ok()) {
     out.K = RinvBt * out.riccati.X;
-  else
+    require_finite_result(out.K, "LQR gain R^-1 B^T X", "K");
+  } else
     out.K = Eigen::MatrixXd::Constant(B.cols(), A.rows(), std::nan(""));
   return out;
 }

@@ -38,7 +38,8 @@ struct RiccatiResult {
 /// G and Q are symmetrized. With `scaling` SLICOT's general scaling (SCAL = 'G') balances the
 /// Hamiltonian by ||Q|| / ||G|| first (changes rcond, not X).
 /// Cost O(n^3) on the 2n x 2n Hamiltonian.
-/// @throws DimensionError when the sizes disagree; InputError on NaN/Inf entries.
+/// @throws DimensionError when the sizes disagree; InputError on NaN/Inf entries;
+/// NumericalError when a solution X that SB02MD reports as found holds NaN/Inf (overflow).
 RiccatiResult solve_care(const Eigen::MatrixXd& A, const Eigen::MatrixXd& G,
                          const Eigen::MatrixXd& Q, bool scaling = true);
 

@@ -7,9 +7,10 @@
 #include <unsupported/Eigen/FFT>
 
 #include "asekit/core/error.hpp"
+#include "asekit/core/finite_result.hpp"
+#include "asekit/core/frequency_damping.hpp"
 #include "asekit/periodic/fourier.hpp"
 #include "asekit/periodic/periodic_schur.hpp"
-#include "asekit/core/frequency_damping.hpp"
 
 namespace ase {
 namespace {
@@ -247,6 +248,15 @@ FloquetResult floquet(const AzimuthFunction& A, int n, double omega, const Floqu
       for (size_t q = 0; q < cluster.size(); ++q)
         r.modes.push_back(make_mode(ps.eigenvalues[cluster[q]], parts[q].first, parts[q].second, H, W, omega));
     }
+  }
+  // The steps are finite (step_transition_matrices checks them), but their product and the
+  // shapes overflow for a badly scaled model (|eta| T > 709): no rows of NaN modes.
+  for (size_t k = 0; k < r.modes.size(); ++k) {
+    const std::string step = "Floquet analysis: mode " + std::to_string(k + 1);
+    require_finite_result(r.modes[k].exponent, step, "characteristic exponent");
+    require_finite_result(r.modes[k].shape_harmonics, step, "shape harmonics");
+    for (double v : r.modes[k].participation)
+      require_finite_result(v, step, "harmonic participation");
   }
   std::sort(r.modes.begin(), r.modes.end(), [](const FloquetMode& a, const FloquetMode& b) {
     if (a.frequency_hz != b.frequency_hz) return a.frequency_hz < b.frequency_hz;

@@ -57,6 +57,8 @@ struct FloquetResult {
 };
 
 /// Floquet analysis of x' = A(psi) x with A given as a function of azimuth.
+/// @throws NumericalError as step_transition_matrices(), and when a mode (exponent, shape,
+/// participation) is not finite (a badly scaled model overflows): never modes of NaN.
 FloquetResult floquet(const AzimuthFunction& A, int n, double omega, const FloquetOptions& options = {});
 
 /// Floquet analysis of a sampled periodic model, A(psi) by Fourier interpolation of the samples

@@ -1,6 +1,7 @@
 #include "asekit/reduce/reduction_result.hpp"
 
 #include "asekit/core/error.hpp"
+#include "asekit/core/finite_result.hpp"
 
 namespace ase {
 
@@ -10,6 +11,14 @@ StateSpace with_signals_of(const StateSpace& like, Matrix A, const Matrix& Bw, M
   if (Bw.cols() != nu + nw || Dw.cols() != nu + nw)
     throw DimensionError("with_signals_of: input matrices have " + std::to_string(Bw.cols()) +
                          " columns, expected " + std::to_string(nu + nw));
+  // Every reduction method builds its model here: a projection or residualization that
+  // overflowed (an ill-conditioned basis, a nearly singular A22) stops as a numerical failure
+  // of the reduction rather than as bad input "A(2,1) is Inf".
+  const char* step = "model reduction: the reduced model";
+  require_finite_result(A, step, "A");
+  require_finite_result(Bw, step, "[B G]");
+  require_finite_result(C, step, "C");
+  require_finite_result(Dw, step, "[D H]");
   return StateSpace(std::move(A), Bw.leftCols(nu), Bw.rightCols(nw), std::move(C),
                     Dw.leftCols(nu), Dw.rightCols(nw), std::move(states), like.inputs(),
                     like.disturbances(), like.outputs(), like.operating_point());

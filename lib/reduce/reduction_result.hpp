@@ -44,11 +44,13 @@ struct ReductionResult {
 
 /// Petrov-Galerkin projection x = V z, z' = Wt A V z + Wt [B G] [u; w], y = C V z + ...
 /// with Wt V = I (Wt is the left basis, k x n; V the right basis, n x k). The signals other
-/// than states are those of `sys`. @throws DimensionError when the sizes do not fit.
+/// than states are those of `sys`. @throws DimensionError when the sizes do not fit;
+/// NumericalError as with_signals_of.
 StateSpace project(const StateSpace& sys, const Matrix& V, const Matrix& Wt, SignalList states);
 
 /// Model with the given matrices and the inputs, disturbances, outputs and operating point of
-/// `like` (Bw, Dw hold the inputs then the disturbances as columns).
+/// `like` (Bw, Dw hold the inputs then the disturbances as columns). @throws NumericalError
+/// "model reduction: the reduced model: A(i,j) is Inf ..." when a matrix is not finite.
 StateSpace with_signals_of(const StateSpace& like, Matrix A, const Matrix& Bw, Matrix C,
                            const Matrix& Dw, SignalList states);
 

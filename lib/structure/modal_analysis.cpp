@@ -5,8 +5,9 @@
 #include <string>
 
 #include "asekit/core/error.hpp"
-#include "asekit/structure/symmetric_eigen.hpp"
+#include "asekit/core/finite_result.hpp"
 #include "asekit/core/frequency_damping.hpp"
+#include "asekit/structure/symmetric_eigen.hpp"
 
 extern "C" void dgeev_(const char* jobvl, const char* jobvr, const int* n, double* a,
                        const int* lda, double* wr, double* wi, double* vl, const int* ldvl,
@@ -229,6 +230,13 @@ BeamModalResult compute_modes(const SparseMatrix& M, const SparseMatrix& G, cons
     Eigen::Index imax = 0;
     m.shape.cwiseAbs().maxCoeff(&imax);
     m.shape *= std::abs(m.shape(imax)) / m.shape(imax);
+    // A (nearly) singular mass matrix gives infinite eigenvalues or shapes: stop here rather
+    // than write NaN frequencies (docs/reliability.md).
+    const std::string which = "mode " + std::to_string(&m - r.modes.data() + 1);
+    require_finite_result(m.eigenvalue, "modal analysis (" + r.method + ")",
+                          "eigenvalue of " + which);
+    require_finite_result(ComplexMatrix(m.shape), "modal analysis (" + r.method + ")",
+                          "shape of " + which);
     classify(m, M, kinds, o.type_threshold);
     if (m.frequency <= rigid_freq) {
       m.type = "rigid";
@@ -247,7 +255,12 @@ BeamModalResult compute_modes(const BeamMatrices& b, double omega, const ModeOpt
   const SteadyRotation st = b.steady(omega);
   std::vector<DofKind> kinds;
   for (const auto& d : b.dofs) kinds.push_back(d.kind);
-  BeamModalResult r = compute_modes(st.M, st.G, st.K, kinds, o);
+  BeamModalResult r;
+  try {
+    r = compute_modes(st.M, st.G, st.K, kinds, o);
+  } catch (const NumericalError& e) {
+    throw NumericalError("beam '" + b.name + "': " + e.what());
+  }
   for (auto& w : r.warnings) w = "beam '" + b.name + "': " + w;
   return r;
 }

@@ -51,12 +51,13 @@ struct BeamModalResult {
 
 /// Modes of general matrices. `kinds` (one per DOF, may be empty) gives participation and
 /// type; G may be empty (no gyroscopic term). Throws NumericalError when the factorization or
-/// the iteration fails, InputError on bad sizes or count.
+/// the iteration fails or a mode's eigenvalue or shape is not finite (a nearly singular M),
+/// InputError on bad sizes or count.
 BeamModalResult compute_modes(const SparseMatrix& M, const SparseMatrix& G, const SparseMatrix& K,
                           const std::vector<DofKind>& kinds, const ModeOptions& options);
 
 /// Modes of an assembled beam at rotor speed omega (rad/s). Adds a warning naming the beam
-/// when rigid-body (zero-frequency) modes appear.
+/// when rigid-body (zero-frequency) modes appear; a NumericalError names the beam too.
 BeamModalResult compute_modes(const BeamMatrices& beam, double omega, const ModeOptions& options);
 
 }  // namespace ase
