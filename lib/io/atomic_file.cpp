@@ -9,7 +9,9 @@
 #include <cerrno>
 #include <cstring>
 #include <fstream>
+#include <mutex>
 #include <string>
+#include <vector>
 
 #include "asekit/core/error.hpp"
 
@@ -21,7 +23,9 @@ namespace {
 
 /// Temporary files being written, for the signal handler: fixed slots of plain characters so
 /// that the handler only reads memory and calls unlink (async-signal-safe).
-constexpr size_t slots = 16, path_max = 4096;
+/// A transaction keeps every file of a command pending until it commits (a periodic model's CSV
+/// export is 1 + 6 x samples files); untouched slots cost address space, not memory.
+constexpr size_t slots = 4096, path_max = 4096;
 struct Slot {
   std::atomic<bool> used{false};
   char path[path_max];
@@ -45,7 +49,57 @@ void unregister_tmp(int slot) {
 
 std::string reason(int err) { return std::strerror(err); }
 
+/// The open transaction's staged files (tmp -> target, in staging order) and its depth.
+struct Staged {
+  fs::path tmp, target;
+  int slot;
+};
+std::mutex staging_mutex;
+int transaction_depth = 0;
+std::vector<Staged> staged;
+std::atomic<unsigned> tmp_counter{0};
+
+void remove_staged(std::vector<Staged>& files) {
+  for (auto& f : files) {
+    std::error_code ec;
+    fs::remove(f.tmp, ec);
+    unregister_tmp(f.slot);
+  }
+  files.clear();
+}
+
 }  // namespace
+
+OutputTransaction::OutputTransaction() {
+  const std::lock_guard<std::mutex> lock(staging_mutex);
+  outermost_ = transaction_depth++ == 0;
+}
+
+OutputTransaction::~OutputTransaction() {
+  const std::lock_guard<std::mutex> lock(staging_mutex);
+  --transaction_depth;
+  if (outermost_ && !committed_) remove_staged(staged);
+}
+
+void OutputTransaction::commit() {
+  if (!outermost_) return;
+  std::vector<Staged> files;
+  {
+    const std::lock_guard<std::mutex> lock(staging_mutex);
+    files.swap(staged);
+    committed_ = true;
+  }
+  for (std::size_t k = 0; k < files.size(); ++k) {
+    std::error_code ec;
+    fs::rename(files[k].tmp, files[k].target, ec);
+    if (ec) {
+      std::vector<Staged> rest(files.begin() + static_cast<std::ptrdiff_t>(k), files.end());
+      remove_staged(rest);
+      throw InputError(files[k].target.string() + ": cannot write (" + ec.message() + ")");
+    }
+    unregister_tmp(files[k].slot);
+  }
+}
 
 void remove_pending_outputs() noexcept {
   for (auto& s : pending)
@@ -60,8 +114,9 @@ void write_atomically(const fs::path& target, const std::function<void(const fs:
     throw InputError(target.string() + ": cannot write (it is a folder)");
   if (::access(dir.c_str(), W_OK) != 0)
     throw InputError(target.string() + ": cannot write (" + reason(errno) + ")");
-  const fs::path tmp =
-      dir / ("." + target.filename().string() + ".tmp" + std::to_string(::getpid()));
+  // Unique per write: a transaction may stage several versions of one target.
+  const fs::path tmp = dir / ("." + target.filename().string() + ".tmp" +
+                              std::to_string(::getpid()) + "." + std::to_string(tmp_counter++));
   const int slot = register_tmp(tmp);
   try {
     write(tmp);
@@ -74,6 +129,22 @@ void write_atomically(const fs::path& target, const std::function<void(const fs:
       throw InputError(target.string() + ": cannot write (" + reason(err) + ")");
     }
     ::close(fd);
+    {
+      const std::lock_guard<std::mutex> lock(staging_mutex);
+      if (transaction_depth > 0) {
+        // Staged: renamed by the transaction's commit(); a later version of the same target
+        // replaces this one.
+        for (auto it = staged.begin(); it != staged.end(); ++it)
+          if (it->target == target) {
+            std::vector<Staged> old{*it};
+            staged.erase(it);
+            remove_staged(old);
+            break;
+          }
+        staged.push_back({tmp, target, slot});
+        return;
+      }
+    }
     std::error_code ec;
     fs::rename(tmp, target, ec);
     if (ec) throw InputError(target.string() + ": cannot write (" + ec.message() + ")");

@@ -195,8 +195,12 @@ void write_result(const std::filesystem::path& output, const ResultDocument& doc
     write_csv_table(s, t);
     texts.push_back(s.str());
   }
+  // The main file and its sidecars all or nothing: a sidecar that cannot be written leaves
+  // no new file (io/atomic_file.hpp).
+  OutputTransaction files;
   for (std::size_t k = 0; k < texts.size(); ++k)
     write_text_atomically(csv_table_path(output, doc, k), [&](std::ostream& f) { f << texts[k]; });
+  files.commit();
 }
 
 }  // namespace ase

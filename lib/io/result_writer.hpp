@@ -25,7 +25,8 @@ OutputFormat resolve_output_format(std::string_view format, const std::filesyste
 void write_result(std::ostream& out, const ResultDocument& doc, OutputFormat format);
 
 /// Writes the document to `output` atomically (io/atomic_file.hpp), a CSV document with several
-/// tables to one file per table (see above); with an empty `output`, to `stdout_stream`.
+/// tables to one file per table (see above), all or nothing (an OutputTransaction: a file
+/// that cannot be written leaves none of them new); with an empty `output`, to `stdout_stream`.
 /// Cost: linear in the cells. @throws InputError as write_result and write_atomically.
 void write_result(const std::filesystem::path& output, const ResultDocument& doc,
                   OutputFormat format, std::ostream& stdout_stream);

@@ -6,11 +6,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "asekit/core/error.hpp"
+#include "asekit/io/atomic_file.hpp"
 #include "asekit/io/text_fields.hpp"
 #include "support/test_support.hpp"
 
@@ -79,6 +82,62 @@ TEST(ResultWriter, SeveralCsvTablesGoToSidecarFiles) {
   write_result(dir / "locus.csv", locus_document(), OutputFormat::csv, std::cout);
   EXPECT_EQ(test::read_text(dir / "locus.crossings.csv"), "gain,stable\n-2.5,true\n");
   EXPECT_EQ(test::read_text(dir / "locus.csv").substr(0, 24), "gain,branch,freq_hz,note");
+}
+
+// The main file and its sidecars are one transaction (io/atomic_file.hpp): a sidecar that
+// cannot be written (its path is a folder, refused even for root) leaves no new file, and a
+// previous main file keeps its content.
+TEST(ResultWriter, AnUnwritableSidecarLeavesNoNewFile) {
+  const auto dir = test::temp_dir() / "sidecars";
+  std::filesystem::create_directories(dir / "locus.crossings.csv");
+  { std::ofstream(dir / "locus.csv") << "previous\n"; }
+  try {
+    write_result(dir / "locus.csv", locus_document(), OutputFormat::csv, std::cout);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("locus.crossings.csv: cannot write (it is a folder)"),
+              std::string::npos)
+        << e.what();
+  }
+  EXPECT_EQ(test::read_text(dir / "locus.csv"), "previous\n");
+  std::size_t entries = 0;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) (void)e, ++entries;
+  EXPECT_EQ(entries, 2u);  // locus.csv and the folder: no temporary left
+}
+
+TEST(OutputTransaction, StagesUntilCommitAndRemovesOnDestruction) {
+  const auto dir = test::temp_dir() / "transaction";
+  std::filesystem::create_directories(dir);
+  auto count = [&] {
+    std::size_t n = 0;
+    for (const auto& e : std::filesystem::directory_iterator(dir)) (void)e, ++n;
+    return n;
+  };
+  {
+    OutputTransaction t;
+    write_text_atomically(dir / "a.txt", [](std::ostream& o) { o << "a1"; });
+    write_text_atomically(dir / "a.txt", [](std::ostream& o) { o << "a2"; });  // replaces a1
+    {
+      OutputTransaction inner;  // joins the outer one
+      write_text_atomically(dir / "b.txt", [](std::ostream& o) { o << "b"; });
+      inner.commit();
+    }
+    EXPECT_FALSE(std::filesystem::exists(dir / "a.txt"));
+    EXPECT_FALSE(std::filesystem::exists(dir / "b.txt"));
+    EXPECT_EQ(count(), 2u);  // the staged temporaries
+    t.commit();
+  }
+  EXPECT_EQ(test::read_text(dir / "a.txt"), "a2");
+  EXPECT_EQ(test::read_text(dir / "b.txt"), "b");
+  {
+    OutputTransaction t;
+    write_text_atomically(dir / "c.txt", [](std::ostream& o) { o << "c"; });
+  }  // not committed
+  EXPECT_FALSE(std::filesystem::exists(dir / "c.txt"));
+  EXPECT_EQ(count(), 2u);
+  // Without a transaction a write is renamed at once.
+  write_text_atomically(dir / "d.txt", [](std::ostream& o) { o << "d"; });
+  EXPECT_EQ(test::read_text(dir / "d.txt"), "d");
 }
 
 TEST(ResultWriter, InfinityIsRefusedAndNothingIsWritten) {

@@ -149,5 +149,58 @@ TEST(OutputFaults, SigintAndSigtermDuringAWriteLeaveThePreviousFile) {
   }
 }
 
+// Commands that write several files (issue 21, "Partial output"): when the last file cannot be
+// written (its path is a folder, refused even for root), the command exits 2 naming it and none
+// of the files written before it is left; previous files of those names keep their content.
+TEST(OutputFaults, ExportToPerMatrixCsvFilesIsAllOrNothing) {
+  const fs::path dir = test::temp_dir() / "export";
+  fs::create_directories(dir / "m.csv");  // the index, written after every matrix file
+  std::ofstream(dir / "m_K.csv") << "previous content\n";
+  const auto r =
+      test::run_tool("ase-export", quoted(oscillator()) + " -o " + quoted(dir / "m.csv"));
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_THAT(r.err, HasSubstr((dir / "m.csv").string() + ": cannot write (it is a folder)"));
+  EXPECT_EQ(listing(dir), (std::vector<std::string>{"m.csv", "m_K.csv"}));
+  EXPECT_EQ(test::read_text(dir / "m_K.csv"), "previous content\n");
+  // The same command to a writable index writes the matrix files and the index.
+  fs::remove(dir / "m.csv");
+  const auto ok =
+      test::run_tool("ase-export", quoted(oscillator()) + " -o " + quoted(dir / "m.csv"));
+  ASSERT_EQ(ok.exit_code, 0) << ok.err;
+  EXPECT_GT(listing(dir).size(), 3u);
+  EXPECT_NE(test::read_text(dir / "m_K.csv"), "previous content\n");
+}
+
+TEST(OutputFaults, BeamExportIsRemovedWhenTheReportCannotBeWritten) {
+  const fs::path dir = test::temp_dir() / "beam";
+  fs::create_directories(dir / "report.json");
+  const fs::path blade = test::source_dir() / "models/uniform_blade/uniform_blade.yaml";
+  const auto r = test::run_tool("ase-beam", quoted(blade) + " --count 3 --export " +
+                                                quoted(dir / "modes.mat") + " -o " +
+                                                quoted(dir / "report.json"));
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("report.json: cannot write (it is a folder)"));
+  EXPECT_EQ(listing(dir), (std::vector<std::string>{"report.json"}));
+}
+
+TEST(OutputFaults, PeriodicModelIsRemovedWhenTheModeTableCannotBeWritten) {
+  const fs::path src = test::temp_dir();
+  const fs::path model = periodic_model(src, 8, 4);
+  const fs::path dir = src / "periodic";
+  fs::create_directories(dir / "modes.csv");
+  const auto r =
+      test::run_tool("ase-periodic", quoted(model) + " --average -o " + quoted(dir / "avg.yaml") +
+                                         " --modes " + quoted(dir / "modes.csv"));
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("modes.csv: cannot write (it is a folder)"));
+  EXPECT_EQ(listing(dir), (std::vector<std::string>{"modes.csv"}));
+  fs::remove(dir / "modes.csv");
+  const auto ok =
+      test::run_tool("ase-periodic", quoted(model) + " --average -o " + quoted(dir / "avg.yaml") +
+                                         " --modes " + quoted(dir / "modes.csv"));
+  ASSERT_EQ(ok.exit_code, 0) << ok.err;
+  EXPECT_EQ(listing(dir), (std::vector<std::string>{"avg.yaml", "modes.csv"}));
+}
+
 }  // namespace
 }  // namespace ase

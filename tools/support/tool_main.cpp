@@ -94,7 +94,11 @@ int run(CLI::App& app, int argc, char** argv, const std::function<void()>& body)
     // checked later; --limit then overrides it.
     (void)size_limit(SizeLimit::memory);
     for (const auto& spec : limit_specs()) set_size_limits(spec, "--limit");
+    // Every file the tool writes is staged and renamed only when the whole command succeeded:
+    // a command that fails leaves no new file (io/atomic_file.hpp, docs/reliability.md).
+    OutputTransaction outputs;
     body();
+    outputs.commit();
     return 0;
   } catch (const InputError& e) {
     std::cerr << name << ": error: " << e.what() << "\n";

@@ -14,7 +14,8 @@ namespace ase::tool {
 void setup_app(CLI::App& app, const std::string& example);
 
 /// Runs `body` with the parsed app. Parse errors and ase::InputError exit 2; other ase::Error
-/// exit 1 (numerical failures); the message says what was wrong.
+/// exit 1 (numerical failures); the message says what was wrong. The files `body` writes form
+/// one io OutputTransaction: renamed into place when `body` returns, none left when it throws.
 int run(CLI::App& app, int argc, char** argv, const std::function<void()>& body);
 
 /// Checks of an option's number, for `->check(...)`: "--steps: value 0 is not a positive
