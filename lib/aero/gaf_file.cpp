@@ -187,7 +187,7 @@ StripModel read_strip_model(const fs::path& yaml_path, std::vector<double>* k_ou
   m.reference_semichord = r.number(b + "/reference_semichord");
   m.gust_reference_x = r.number_or(b + "/gust_reference_x", 0.0);
   m.mach = r.number_or(b + "/mach", 0.0);
-  if (k_out) *k_out = r.numbers(b + "/k");
+  if (k_out) *k_out = r.k_list(b + "/k");
   if (r.has(b + "/stations_file")) {
     const auto t = read_csv_table(dir / r.text(b + "/stations_file"));
     for (std::size_t i = 0; i < t.rows.size(); ++i) {

@@ -447,7 +447,7 @@ AeroelasticSetup read_aeroelastic_file(const std::filesystem::path& path) {
   w.axis = r.number(st + "/axis");
   w.hinge = r.number_or(st + "/hinge", 1.0);
   w.gust = r.has(st + "/gust") && r.flag(st + "/gust");
-  const std::vector<double> k = r.numbers("/aero/k");
+  const std::vector<double> k = r.k_list("/aero/k");
 
   if (r.has("/structure/typical_section")) {
     // One Theodorsen section (weight 1 m: per unit span), as a one-station `strip_theory:` GAF

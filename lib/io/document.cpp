@@ -9,6 +9,7 @@
 
 #include "asekit/core/error.hpp"
 #include "asekit/io/detail/document_tree.hpp"
+#include "asekit/io/detail/utf8.hpp"
 #include "asekit/io/number_format.hpp"
 
 namespace ase {
@@ -234,7 +235,8 @@ std::vector<Node> Node::items() const {
 
 std::string Node::text() const {
   if (!is_scalar()) fail_expected("text");
-  return node_->text;
+  // YAML and JSON are UTF-8 by definition, but hand-edited files may be Latin-1.
+  return detail::utf8_text(node_->text);
 }
 
 fs::path Node::path() const {
@@ -285,6 +287,18 @@ long long Node::integer_in(long long lo, long long hi, long long type_min,
   return static_cast<long long>(d);
 }
 
+int Node::count(SizeLimit which, int lo) const {
+  // The limit first: 1e12 steps is "exceeds the limit azimuths = ...", not "expected an
+  // integer from -2147483648 to 2147483647"; below the minimum, the minimum alone.
+  double d = 0;
+  if (is_scalar() && parse_double(node_->text, d) && std::isfinite(d) && d == std::floor(d)) {
+    if (d > static_cast<double>(size_limit(which)))
+      check_size(which, d < 9e18 ? static_cast<std::int64_t>(d) : INT64_MAX, ref().where());
+    if (d < lo) fail_expected("an integer >= " + std::to_string(lo));
+  }
+  return integer<int>(lo, std::numeric_limits<int>::max());
+}
+
 bool Node::boolean() const {
   if (is_scalar()) {
     const std::string& t = node_->text;
@@ -302,6 +316,17 @@ std::vector<double> Node::numbers() const {
   out.reserve(t.children.size());
   for (std::size_t i = 0; i < t.children.size(); ++i) out.push_back((*this)[i].number());
   return out;
+}
+
+std::vector<double> Node::increasing_numbers(double lo) const {
+  const std::vector<double> v = numbers();
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    if (v[i] < lo) (*this)[i].fail_expected("a value >= " + format_double(lo));
+    if (i > 0 && !(v[i] > v[i - 1]))
+      (*this)[i].fail_expected("a value > " + format_double(v[i - 1]) +
+                               " (the list must be strictly increasing)");
+  }
+  return v;
 }
 
 std::vector<std::string> Node::texts() const {

@@ -37,6 +37,8 @@
 #include <utility>
 #include <vector>
 
+#include "asekit/core/limits.hpp"
+
 namespace ase {
 
 namespace detail {
@@ -141,6 +143,15 @@ class Node {
                T hi = std::numeric_limits<T>::max()) const {
     return exists() ? integer<T>(lo, hi) : fallback;
   }
+  /// A declared size (finite elements, blades, steps per revolution, azimuths): an integer
+  /// >= lo and at most the size limit `which` of core/limits.hpp, so that a file cannot make a
+  /// tool allocate or loop without bound. @throws InputError "found 0, expected an integer
+  /// >= 1"; LimitError "where: 1000000000000 exceeds the limit azimuths = 100000 (raise it
+  /// with --limit azimuths=N or ASE_LIMITS=azimuths=N)".
+  int count(SizeLimit which, int lo = 1) const;
+  int count_or(int fallback, SizeLimit which, int lo = 1) const {
+    return exists() ? count(which, lo) : fallback;
+  }
   /// true / false (also True, TRUE, yes, no, ...). @throws InputError for anything else.
   bool boolean() const;
   bool boolean_or(bool fallback) const { return exists() ? boolean() : fallback; }
@@ -161,6 +172,10 @@ class Node {
   }
   /// A list of numbers. @throws InputError for another value or a non-number entry.
   std::vector<double> numbers() const;
+  /// A strictly increasing list of numbers >= lo (reduced frequencies, azimuths, stations),
+  /// checked where the file gives it. @throws InputError "file:line:col: key '/aero/k/2':
+  /// found 0.02, expected a value > 0.05 (the list must be strictly increasing)".
+  std::vector<double> increasing_numbers(double lo = -std::numeric_limits<double>::max()) const;
   /// A list of texts (names).
   std::vector<std::string> texts() const;
   /// A list of rows of numbers, every row the same length (an empty list is 0 x 0).

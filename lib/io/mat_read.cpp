@@ -355,6 +355,13 @@ auto located(const fs::path& path, F&& f) -> decltype(f()) {
 AnyModel read_mat_model(const fs::path& path) {
   MatReader r(path);
   const std::string kind = r.has("asekit_kind") ? r.text("asekit_kind") : "state_space";
+  // asekit writes asekit_kind first and asekit_version last: a file cut at a variable boundary
+  // passes the byte checks but would lose its names and operating point without a word.
+  if (r.has("asekit_kind") && !r.has("asekit_version"))
+    throw InputError(path.string() +
+                     ": found 'asekit_kind' but not 'asekit_version', the variable asekit writes "
+                     "last, expected a complete file (truncated? names and operating point may be "
+                     "missing)");
   if (kind == "second_order") {
     SecondOrderModel m;
     m.M = r.matrix("M");

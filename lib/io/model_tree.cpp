@@ -140,7 +140,9 @@ Matrix read_matrix(const Node& at) {
     }
     at.keys({"rows", "cols"});
     if (at.has("rows") || at.has("cols")) {
-      const int r = at["rows"].integer(0), c = at["cols"].integer(0);
+      // Bounded: an empty 0 x 1e9 matrix would still mean 1e9 default signal names.
+      const int r = at["rows"].count(SizeLimit::signals, 0),
+                c = at["cols"].count(SizeLimit::signals, 0);
       if (r > 0 && c > 0)
         at.fail(std::to_string(r) + " x " + std::to_string(c),
                 "an empty shape (rows or cols 0): a matrix given by its shape only is empty");

@@ -11,6 +11,7 @@
 #include <string>
 
 #include "asekit/core/error.hpp"
+#include "asekit/io/detail/utf8.hpp"
 #include "asekit/io/number_format.hpp"
 
 namespace ase {
@@ -214,6 +215,7 @@ StateSpace read_openfast_lin(const fs::path& path) {
   if (!in) throw InputError(path.string() + ": cannot open");
   LinReader r{path, {}, 0};
   for (std::string l; std::getline(in, l);) {
+    l = detail::utf8_text(l);  // Fortran output may be Latin-1: outputs must be UTF-8
     if (!l.empty() && l.back() == '\r') l.pop_back();
     r.lines.push_back(std::move(l));
   }

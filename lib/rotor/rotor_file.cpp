@@ -1,6 +1,7 @@
 #include "asekit/rotor/rotor_file.hpp"
 
 #include <algorithm>
+#include <climits>
 #include <cmath>
 #include <iomanip>
 #include <numbers>
@@ -65,6 +66,11 @@ struct Reader {
   int integer(const std::string& pointer, int fallback) const {
     const auto n = find(pointer);
     return n ? n->integer() : fallback;
+  }
+  /// A size key, bounded by a limit of core/limits.hpp (Node::count).
+  int count(const std::string& pointer, int fallback, SizeLimit which, int lo = 1) const {
+    const auto n = find(pointer);
+    return n ? n->count(which, lo) : fallback;
   }
   std::string text(const std::string& pointer, const std::string& fallback) const {
     const auto n = find(pointer);
@@ -150,8 +156,9 @@ void read_elastic_blades(const Reader& r, RotorParameters& p) {
   auto spec = std::make_shared<ElasticBladeSpec>();
   spec->beam = std::make_shared<const BeamModel>(read_beam_file(file).beam);
   spec->source = file.string();
-  spec->flap_modes = r.integer(ptr + "/flap_modes", 1);
-  spec->lag_modes = r.integer(ptr + "/lag_modes", 0);
+  // Bounded above by the limit; below by the blade's own check (its message names the minimum).
+  spec->flap_modes = r.count(ptr + "/flap_modes", 1, SizeLimit::signals, INT_MIN);
+  spec->lag_modes = r.count(ptr + "/lag_modes", 0, SizeLimit::signals, INT_MIN);
   if (spec->flap_modes < 0)
     r.fail(ptr + "/flap_modes", "found " + std::to_string(spec->flap_modes) + ", expected >= 0");
   if (spec->lag_modes < 0)
@@ -284,7 +291,7 @@ RotorSpec read_rotor_spec(const fs::path& path) {
   s.source = path;
   s.name = r.text("/name", path.stem().string());
   RotorParameters& p = s.rotor;
-  p.num_blades = r.integer("/rotor/num_blades", p.num_blades);
+  p.num_blades = r.count("/rotor/num_blades", p.num_blades, SizeLimit::elements);
   p.radius = r.number("/rotor/radius", p.radius);
   p.hinge_offset = r.number("/rotor/hinge_offset", p.hinge_offset);
   p.blade_mass_per_length = r.number("/rotor/blade_mass_per_length", p.blade_mass_per_length);
@@ -299,7 +306,8 @@ RotorSpec read_rotor_spec(const fs::path& path) {
   p.twist = r.number("/rotor/twist", p.twist);
   p.tip_loss = r.number("/rotor/tip_loss", p.tip_loss);
   p.individual_pitch = r.boolean("/rotor/individual_pitch", p.individual_pitch);
-  p.quadrature_points = r.integer("/rotor/quadrature_points", p.quadrature_points);
+  p.quadrature_points =
+      r.count("/rotor/quadrature_points", p.quadrature_points, SizeLimit::elements);
   const std::string aero = r.text("/rotor/aero", "linear");
   if (aero == "linear")
     p.aero = BladeAero::linear;
@@ -425,10 +433,11 @@ RotorSpec read_rotor_spec(const fs::path& path) {
                      [](const auto& x, const auto& y) { return x.first < y.first; });
     for (const auto& [k, val] : targets) s.trim_targets.push_back({k, val.number()});
   }
-  s.trim_options.steps_per_rev = r.integer("/trim/steps_per_rev", s.trim_options.steps_per_rev);
+  s.trim_options.steps_per_rev =
+      r.count("/trim/steps_per_rev", s.trim_options.steps_per_rev, SizeLimit::azimuths, 8);
   s.trim_options.max_iterations = r.integer("/trim/max_iterations", s.trim_options.max_iterations);
   s.trim_options.tolerance = r.number("/trim/tolerance", s.trim_options.tolerance);
-  s.azimuths = r.integer("/linearize/azimuths", s.azimuths);
+  s.azimuths = r.count("/linearize/azimuths", s.azimuths, SizeLimit::azimuths, 2);
   if (s.azimuths < 2)
     r.fail("/linearize/azimuths", "found " + std::to_string(s.azimuths) + ", expected at least 2");
   s.aliasing_tolerance = r.number("/linearize/aliasing_tolerance", s.aliasing_tolerance);

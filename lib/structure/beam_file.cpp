@@ -106,7 +106,7 @@ BeamFile read_beam_file(const fs::path& path) {
   if (!s.has("length")) s["length"].fail_expected("the flexible length (m)");
   b.length = s["length"].number();
   b.reference_length = s["reference_length"].number_or(b.reference_length);
-  b.elements = s["elements"].integer_or(b.elements, -1000000000, 1000000000);
+  b.elements = s["elements"].count_or(b.elements, SizeLimit::elements, -1000000000);
   if (s.has("mesh"))
     b.mesh = s["mesh"].choice<MeshKind>(
         {{"uniform", MeshKind::uniform}, {"stations", MeshKind::stations}});
@@ -239,7 +239,7 @@ BeamFile read_beam_file(const fs::path& path) {
   if (s.has("modes")) {
     const Node v = s["modes"];
     v.keys({"count", "min_frequency", "max_frequency", "types"});
-    f.selection.count = v["count"].integer_or(f.selection.count);
+    f.selection.count = v["count"].count_or(f.selection.count, SizeLimit::signals);
     f.selection.min_frequency = v["min_frequency"].number_or(f.selection.min_frequency);
     f.selection.max_frequency = v["max_frequency"].number_or(f.selection.max_frequency);
     if (v.has("types")) f.selection.types = v["types"].texts();

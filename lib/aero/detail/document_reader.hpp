@@ -76,6 +76,12 @@ struct Reader {
     if (!n.exists()) n.fail_expected("a list of numbers");
     return n.numbers();
   }
+  /// A reduced-frequency list: k >= 0, strictly increasing, checked at the key.
+  std::vector<double> k_list(const std::string& ptr) const {
+    const Node n = node(ptr);
+    if (!n.exists()) n.fail_expected("a list of reduced frequencies k");
+    return n.increasing_numbers(0.0);
+  }
   std::vector<std::string> names(const std::string& ptr) const {
     const Node n = node(ptr);
     return n.exists() ? n.texts() : std::vector<std::string>{};
