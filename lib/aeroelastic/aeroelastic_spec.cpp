@@ -454,14 +454,14 @@ AeroelasticSpec read_aeroelastic_spec(const std::filesystem::path& path) {
       s.aero_source = AeroSource::panels;
       read_panel_model(r, s.panel);
       if (!r.has("/aero/k")) r.fail("/aero/k", "the reduced frequencies k = omega c_ref / (2V)");
-      s.k = r.numbers("/aero/k");
+      s.k = r.k_list("/aero/k");
     } else if (r.has("/aero/dlm")) {
       s.aero_source = AeroSource::dlm;
       if (!r.has("/aero/modes"))
         r.fail("/aero/modes", "a doublet-lattice source (`aero: dlm:`) needs the mode shapes file");
       s.dlm_deck = dir / r.text("/aero/dlm");
       s.dlm_modes = dir / r.text("/aero/modes");
-      if (r.has("/aero/k")) s.k = r.numbers("/aero/k");
+      if (r.has("/aero/k")) s.k = r.k_list("/aero/k");
     } else {
       s.aero_source = AeroSource::gaf_file;
       if (!r.has("/aero/gaf"))
@@ -482,7 +482,7 @@ AeroelasticSpec read_aeroelastic_spec(const std::filesystem::path& path) {
   s.strips.axis = r.number(st + "/axis");
   s.strips.hinge = r.number_or(st + "/hinge", 1.0);
   s.strips.gust = r.has(st + "/gust") && r.flag(st + "/gust");
-  s.k = r.numbers("/aero/k");
+  s.k = r.k_list("/aero/k");
 
   if (r.has("/structure/typical_section")) {
     s.structure_source = StructureSource::typical_section;
