@@ -1,0 +1,75 @@
+#pragma once
+/// @file
+/// Free-flight trim (docs/free-flight.md): the pilot controls and the pitch and roll attitudes
+/// that bring the aircraft to force and moment equilibrium in steady straight flight (hover,
+/// level flight, climb or descent at a flight-path angle), with the periodic rotor solutions
+/// nested inside (flight_rotor_loads.hpp). Steady turns are not done yet.
+///
+/// The flight state follows from the condition and the attitudes: with heading psi, pitch
+/// theta, roll phi and sideslip beta, the body velocity is V (cos alpha cos beta, sin beta,
+/// sin alpha cos beta) with the angle of attack alpha that gives the climb rate V sin(gamma) in
+/// earth axes; p = q = r = 0.
+
+#include <string>
+#include <vector>
+
+#include "asekit/flight/free_flight_model.hpp"
+
+namespace ase {
+
+struct FlightCondition {
+  double speed = 0;              ///< V, m/s (>= 0), relative to the still air
+  double flight_path_angle = 0;  ///< gamma, rad, climb positive, |gamma| < pi/2
+  double sideslip = 0;           ///< beta, rad, wind from the right positive
+  double heading = 0;            ///< psi, rad (has no effect on the equilibrium)
+};
+
+struct FlightTrimSpec {
+  FlightCondition condition;
+  /// Unknowns, from collective, longitudinal_cyclic, lateral_cyclic, pedal, pitch, roll; the
+  /// others stay at their start values.
+  std::vector<std::string> variables = {
+      "collective", "longitudinal_cyclic", "lateral_cyclic", "pedal", "pitch", "roll"};
+  /// Equilibrium equations to meet, from X, Y, Z (force with the weight, N), L, M, N (moment
+  /// about the c.g., N m); at most as many as variables.
+  std::vector<std::string> targets = {"X", "Y", "Z", "L", "M", "N"};
+  PilotControls pilot_start = PilotControls::Zero();  ///< rad
+  double pitch_start = 0, roll_start = 0;             ///< rad
+  int max_iterations = 30;
+  /// Convergence: every target residual below tolerance times its scale (forces: the weight;
+  /// moments: the weight times the first rotor's radius).
+  double tolerance = 1e-7;
+  double step = 1e-4;  ///< rad, central-difference step of the Newton Jacobian
+};
+
+struct FlightTrimIteration {
+  int iteration = 0;
+  double residual = 0;  ///< largest scaled target residual
+};
+
+struct FlightTrim {
+  bool converged = false;
+  /// Without convergence: the target with the largest remaining residual, its value and unit and
+  /// its size relative to its scale (or the rotor that did not converge).
+  std::string message;
+  FlightCondition condition;
+  FlightState state = FlightState::Zero();
+  PilotControls pilot = PilotControls::Zero();
+  FlightLoads loads;                       ///< rotor loads at the trim
+  BodyLoads residual = BodyLoads::Zero();  ///< X..N with the weight at the trim
+  std::vector<std::string> variables, targets;
+  std::vector<FlightTrimIteration> history;
+};
+
+/// Body velocity (u, v, w) in the flight condition at attitudes phi, theta. Throws InputError
+/// when the climb rate cannot be reached at these attitudes and sideslip.
+Eigen::Vector3d flight_velocity(const FlightCondition& c, double phi, double theta);
+
+/// Trims the aircraft. Newton's method with a central-difference Jacobian (2 load evaluations
+/// per variable per iteration) and a minimum-norm step when there are fewer targets than
+/// variables, halved while the residual grows. Throws InputError for unknown variable or target
+/// names, repeated names, more targets than variables, a negative speed or |gamma| >= pi/2.
+/// A trim that does not converge returns converged = false with the message.
+FlightTrim trim_free_flight(const FreeFlightModel& model, const FlightTrimSpec& spec);
+
+}  // namespace ase

@@ -1,0 +1,63 @@
+// Hover heave damping Z_w and thrust control derivative Z_theta0 of the quasistatic rotor
+// against the closed forms of momentum and blade-element theory.
+//
+// Primary reference: W. Johnson, Helicopter Theory, Princeton University Press, 1980, sec. 2.4
+// (blade-element thrust in axial flight) and sec. 15.3 (vertical-flight stability derivatives);
+// the same forms are Padfield, Helicopter Flight Dynamics, 2nd ed., 2007, eqs. 4.101, 4.102.
+//
+// Assumptions of the closed forms: uniform inflow from momentum theory responding
+// quasistatically; linear lift (cl = a alpha) over the whole blade from the shaft (no hinge
+// offset, no tip loss, no root cutout), small inflow angles; no profile drag in the thrust.
+// With the blade-element thrust C_T = (sigma a / 2) (theta0 / 3 + theta_tw / 4 - lambda / 2) and
+// the momentum balance C_T = 2 lambda_i (lambda_c + lambda_i), lambda = lambda_c + lambda_i, at
+// hover (lambda_c = 0, lambda = lambda_h = sqrt(C_T / 2)):
+//   dC_T/dlambda_c = -2 sigma a lambda_h / (16 lambda_h + sigma a),
+//   dC_T/dtheta0   = (8 / 3) sigma a lambda_h / (16 lambda_h + sigma a).
+// With body z down, w = -V_c and Z = -T for an upright shaft:
+//   Z_w = rho pi R^2 (Omega R) dC_T/dlambda_c,  Z_theta0 = -rho pi R^2 (Omega R)^2 dC_T/dtheta0.
+// Departures of the model from the assumptions: the blade cones (beta_0 ~ 0.05 rad here), which
+// turns the section lift by cos(beta_0) and the inflow seen by the blade by cos(beta_0):
+// O(beta_0^2) = 0.3 %; the tolerance is 1.5 %.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "asekit/flight/flight_dynamics.hpp"
+#include "flight/flight_fixtures.hpp"
+
+namespace ase {
+namespace {
+
+TEST(HoverDerivativesValidation, HeaveDampingAndCollectiveDerivativeMatchMomentumBladeElement) {
+  const FreeFlightModel m(test::test_single_rotor_vehicle());
+  FlightTrimSpec s;
+  s.variables = {"collective"};
+  s.targets = {"Z"};
+  s.pilot_start(0) = 0.15;
+  const FlightTrim t = trim_free_flight(m, s);
+  ASSERT_TRUE(t.converged) << t.message;
+  const StabilityDerivatives d = stability_derivatives(m, t);
+
+  const RotorParameters& p = m.vehicle().rotors[0].rotor;
+  const double pi = std::numbers::pi, R = p.radius, vt = p.rotor_speed * R;
+  const double A = pi * R * R, sigma = p.num_blades * p.chord / (pi * R), a = p.lift_slope;
+  const double W = m.vehicle().airframe.mass * m.vehicle().gravity;
+  const double CT = W / (p.air_density * A * vt * vt), lh = std::sqrt(CT / 2);
+  const double dct_dlc = -2 * sigma * a * lh / (16 * lh + sigma * a);
+  const double dct_dth = (8.0 / 3.0) * sigma * a * lh / (16 * lh + sigma * a);
+  const double Zw = p.air_density * A * vt * dct_dlc;
+  const double Zth = -p.air_density * A * vt * vt * dct_dth;
+
+  EXPECT_NEAR(d.state(2, 2), Zw, 0.015 * std::abs(Zw)) << "Z_w (N/(m/s))";
+  EXPECT_NEAR(d.control(2, 0), Zth, 0.015 * std::abs(Zth)) << "Z_theta0 (N/rad)";
+  // The heave mode of the 6-DOF model is the real root Z_w / m.
+  const StateSpace ss = flight_dynamics_model(m, t, d);
+  EXPECT_NEAR(ss.A()(2, 2), Zw / m.vehicle().airframe.mass,
+              0.015 * std::abs(Zw) / m.vehicle().airframe.mass);
+  std::printf("hover: Z_w = %.6g N/(m/s) (closed form %.6g), Z_theta0 = %.6g N/rad (%.6g)\n",
+              d.state(2, 2), Zw, d.control(2, 0), Zth);
+}
+
+}  // namespace
+}  // namespace ase
