@@ -1,8 +1,10 @@
 #include "asekit/flight/flight_rotor_loads.hpp"
 
 #include <cmath>
+#include <memory>
 
 #include "asekit/core/error.hpp"
+#include "asekit/flight/detail/steady_rate_rotor.hpp"
 #include "asekit/io/number_format.hpp"
 
 namespace ase {
@@ -16,7 +18,7 @@ struct Averages {
 
 // Period averages of the hub loads over the stations of a trimmed orbit (evenly spaced), with
 // the freestream as the gust input (orbit_output_averages() assumes no disturbance).
-Averages orbit_averages(const RotorModel& model, const TrimResult& trim, const Vector& w) {
+Averages orbit_averages(const NonlinearModel& model, const TrimResult& trim, const Vector& w) {
   const SignalList& out = model.outputs();
   const int ifx = find_signal(out, "hub_force_x"), ify = find_signal(out, "hub_force_y"),
             imx = find_signal(out, "hub_moment_x"), imy = find_signal(out, "hub_moment_y"),
@@ -45,11 +47,19 @@ Averages orbit_averages(const RotorModel& model, const TrimResult& trim, const V
 }  // namespace
 
 FlightRotorLoads flight_rotor_loads(const FlightRotor& r, const Eigen::Vector3d& air_velocity,
+                                    const Eigen::Vector3d& angular_velocity,
                                     const Eigen::Vector3d& controls, const FlightRotorLoads* start,
                                     const TrimOptions& options) {
   const Eigen::Matrix3d E = rotor_frame(r);
   const Eigen::Vector3d a = E.transpose() * air_velocity;  // rotor hub axes (mirrored for -1)
+  // The airframe's angular velocity in the rotor's hub axes (an axial vector: det(E) E^T w):
+  // about the shaft it adds to the blades' inertial rotor speed, in the disk plane it turns the
+  // shaft under the blades (rigid blades; elastic blades do not feel it yet).
+  const double det = E.determinant();
+  const Eigen::Vector3d wr = det * (E.transpose() * angular_velocity);
   RotorParameters p = r.rotor;
+  p.rotor_speed += wr(2);
+  const bool turning = !p.elastic && (wr(0) != 0 || wr(1) != 0);
   p.advance_ratio = 0;
   p.shaft_angle = 0;
   const double vt = p.rotor_speed * p.radius;
@@ -66,7 +76,12 @@ FlightRotorLoads flight_rotor_loads(const FlightRotor& r, const Eigen::Vector3d&
   double li = start ? start->induced_inflow : 0.05, li_prev = 0, h_prev = 0;
   for (int it = 0; it < 60; ++it) {
     p.inflow_ratio = li;
-    const RotorModel model(p);
+    std::unique_ptr<NonlinearModel> model_ptr;
+    if (turning)
+      model_ptr = std::make_unique<detail::SteadyRateRotor>(p, wr(0), wr(1));
+    else
+      model_ptr = std::make_unique<RotorModel>(p);
+    const NonlinearModel& model = *model_ptr;
     const TrimResult trim = trim_periodic(model, u, w, {}, {}, options, x_guess);
     out.inflow_iterations = it + 1;
     if (!trim.converged) {
@@ -80,7 +95,6 @@ FlightRotorLoads flight_rotor_loads(const FlightRotor& r, const Eigen::Vector3d&
     out.x0 = trim.x0;
     x_guess = trim.x0;
     if (std::abs(h) < 1e-10 * std::max(1e-3, std::abs(li))) {
-      const double det = E.determinant();
       out.converged = true;
       out.force = E * av.force;
       out.moment = det * (E * av.moment);

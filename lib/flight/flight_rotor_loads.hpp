@@ -8,10 +8,14 @@
 /// mu the in-plane and lambda_c the axial (down through the disk) air speed over Omega R.
 ///
 /// The air velocity enters the rotor model as its uniform gust inputs (hub axes), so any
-/// direction of the in-plane flow is exact in the blade-element loads. Not modelled: the
-/// airframe's angular velocity as felt by the blades (flapping lag behind a pitching or rolling
-/// shaft, the rotor part of the damping derivatives L_p and M_q) and the vortex-ring state
-/// (momentum theory does not hold in descent at rates near the induced velocity).
+/// direction of the in-plane flow is exact in the blade-element loads. The airframe's angular
+/// velocity reaches the blades: about the shaft it adds to their inertial rotor speed; in the
+/// disk plane (rigid blades) the shaft turns steadily under them (the tip-path plane lags the
+/// shaft: the rotor part of the damping derivatives L_p and M_q), through the rotor model's
+/// shaft-tilt kinematics with the shaft's motion prescribed. Not modelled: the in-plane rates
+/// for elastic blades, the inflow gradients a turning rotor induces (uniform inflow only), and
+/// the vortex-ring state (momentum theory does not hold in descent at rates near the induced
+/// velocity).
 
 #include <Eigen/Core>
 #include <string>
@@ -38,12 +42,14 @@ struct FlightRotorLoads {
 };
 
 /// The loads of rotor `r` with rotor controls (theta0, theta1c, theta1s) (rad, the rotor's own
-/// convention) when the air moves at `air_velocity` (m/s, body axes) relative to its hub.
+/// convention) when the air moves at `air_velocity` (m/s, body axes) relative to its hub and the
+/// airframe turns at `angular_velocity` (rad/s, body axes).
 /// `start` (optional) is a nearby solution to start from. Cost: a few periodic rotor trims (each
 /// a Newton iteration on the shooting map over the rotor states, options.steps_per_rev RK4 steps
 /// per period). Does not throw on a trim that does not converge: converged = false with the
 /// message; throws InputError for rotor settings free flight does not take.
 FlightRotorLoads flight_rotor_loads(const FlightRotor& r, const Eigen::Vector3d& air_velocity,
+                                    const Eigen::Vector3d& angular_velocity,
                                     const Eigen::Vector3d& controls,
                                     const FlightRotorLoads* start = nullptr,
                                     const TrimOptions& options = {});

@@ -33,8 +33,8 @@ FlightLoads FreeFlightModel::loads(const FlightState& x, const PilotControls& pi
     const Eigen::Vector3d air = -(V + w.cross(arm));
     const FlightRotorLoads* s =
         start && start->rotors.size() == v_.rotors.size() ? &start->rotors[i] : nullptr;
-    FlightRotorLoads l =
-        flight_rotor_loads(r, air, rc.segment<3>(3 * static_cast<Eigen::Index>(i)), s, rotor_trim_);
+    FlightRotorLoads l = flight_rotor_loads(
+        r, air, w, rc.segment<3>(3 * static_cast<Eigen::Index>(i)), s, rotor_trim_);
     BodyLoads b;
     b.head<3>() = l.force;
     b.tail<3>() = l.moment + arm.cross(l.force);

@@ -125,9 +125,9 @@ TEST(FreeFlightMirror, ClockwiseRotorIsTheMirrorImage) {
   r.name = "main";
   r.rotor = test::test_main_rotor();
   const Eigen::Vector3d air(-20, 0, 1.0), controls(0.12, 0.0, -0.02);
-  const FlightRotorLoads a = flight_rotor_loads(r, air, controls);
+  const FlightRotorLoads a = flight_rotor_loads(r, air, Eigen::Vector3d::Zero(), controls);
   r.direction = -1;
-  const FlightRotorLoads b = flight_rotor_loads(r, air, controls);
+  const FlightRotorLoads b = flight_rotor_loads(r, air, Eigen::Vector3d::Zero(), controls);
   ASSERT_TRUE(a.converged && b.converged) << a.message << b.message;
   const double s = a.force.norm();
   EXPECT_NEAR(a.force(0), b.force(0), 1e-8 * s);
