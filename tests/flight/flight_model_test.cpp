@@ -155,3 +155,54 @@ TEST(FreeFlightTrim, HoverBalancesWeightAndMainRotorTorque) {
 
 }  // namespace
 }  // namespace ase
+
+namespace ase {
+namespace {
+
+TEST(FreeFlightTrim, LevelFlightAndClimbMeetTheFlightPathAndEquilibrium) {
+  FlightVehicle v = test::test_helicopter();
+  v.rotors[0].rotor.profile_drag = 0.01;  // the only drag: the main rotor's profile drag
+  const FreeFlightModel m(v);
+  FlightTrimSpec s;
+  s.pilot_start << 0.15, 0, 0, 0.1;
+  s.condition.speed = 30;
+  const FlightTrim level = trim_free_flight(m, s);
+  ASSERT_TRUE(level.converged) << level.message;
+  const double W = m.vehicle().airframe.mass * m.vehicle().gravity;
+  EXPECT_LT(level.residual.head<3>().norm(), 1e-6 * W);
+  // Nose down to pull forward against the main rotor's drag (no airframe drag here).
+  EXPECT_LT(level.state(7), 0);
+  // The body velocity is horizontal in earth axes: the climb rate is zero.
+  const FlightState& x = level.state;
+  auto climb = [](const FlightState& z) {
+    const double c = std::cos(z(7));
+    return z(0) * std::sin(z(7)) - z(1) * std::sin(z(6)) * c - z(2) * std::cos(z(6)) * c;
+  };
+  EXPECT_NEAR(climb(x), 0, 1e-9);
+  EXPECT_NEAR(x.head<3>().norm(), 30, 1e-9);
+  s.condition.flight_path_angle = 0.1;
+  s.pilot_start = level.pilot;
+  s.pitch_start = level.state(7);
+  s.roll_start = level.state(6);
+  const FlightTrim up = trim_free_flight(m, s);
+  ASSERT_TRUE(up.converged) << up.message;
+  EXPECT_NEAR(climb(up.state), 30 * std::sin(0.1), 1e-9);
+  // Climbing takes more power: more main-rotor torque and collective.
+  EXPECT_GT(up.loads.rotors[0].torque, level.loads.rotors[0].torque);
+  EXPECT_GT(up.pilot(0), level.pilot(0));
+}
+
+TEST(FreeFlightTrim, NonConvergenceNamesTheResidual) {
+  const FreeFlightModel m(test::test_helicopter());
+  FlightTrimSpec s;
+  s.pilot_start << 0.15, 0, 0, 0.1;
+  s.max_iterations = 1;
+  const FlightTrim t = trim_free_flight(m, s);
+  ASSERT_FALSE(t.converged);
+  EXPECT_NE(t.message.find("did not converge in 1 iterations: residual "), std::string::npos)
+      << t.message;
+  EXPECT_NE(t.message.find(" remains ("), std::string::npos) << t.message;
+}
+
+}  // namespace
+}  // namespace ase
