@@ -49,7 +49,7 @@ ase_domain(reduce DEPS asekit_linalg asekit_analysis)
 # The tuning specification (control/tuning_spec.hpp) reads tuning files with io/document.hpp.
 ase_domain(control DEPS asekit_analysis asekit_io PkgConfig::IPOPT PkgConfig::NLOPT)
 # The re-linearizable model kinds; the built-in ones (aeroelastic, rotor) without registration.
-ase_domain(kinds DEPS asekit_aeroelastic asekit_rotor)
+ase_domain(kinds DEPS asekit_aeroelastic asekit_rotor asekit_flight)
 # Studies (docs/studies.md): case tables, ordered resumable tables, shards; MPI when found.
 option(ASE_MPI "Distribute studies over MPI ranks (Open MPI: libopenmpi-dev)" ${MPI_CXX_FOUND})
 if(ASE_MPI AND NOT MPI_CXX_FOUND)

@@ -18,7 +18,7 @@ foreach(_tool_line IN ITEMS
     "ase-rlocus|asekit_io;asekit_analysis;asekit_kinds"
     "ase-response|asekit_io;asekit_analysis"
     "ase-reduce|asekit_io;asekit_reduce"
-    "ase-trim|asekit_io;asekit_rotor"
+    "ase-trim|asekit_io;asekit_rotor;asekit_flight"
     "ase-simulate|asekit_io;asekit_rotor"
     "ase-linearize|asekit_io;asekit_kinds"
     "ase-flutter|asekit_io;asekit_aeroelastic"

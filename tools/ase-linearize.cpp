@@ -38,7 +38,9 @@ int main(int argc, char** argv) {
                  "--finite-differences");
   app.add_option("--at", at,
                  "operating point: V=137,rho=1.225 or V=137,altitude=3000 (aeroelastic) or "
-                 "rotor_speed=30,advance_ratio=0.3,theta0=0.1 (rotor)");
+                 "rotor_speed=30,advance_ratio=0.3,theta0=0.1 (rotor) or "
+                 "speed=40,flight_path_angle=0.05 (free flight: the 6-DOF flight-dynamics "
+                 "model about the trim, docs/free-flight.md)");
   app.add_flag("--finite-differences", fd,
                "central finite differences instead of exact AutoDiff Jacobians");
   app.add_flag("--direct-deflection", direct,

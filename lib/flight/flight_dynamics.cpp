@@ -82,7 +82,7 @@ StateSpace flight_dynamics_model(const FreeFlightModel& model, const FlightTrim&
     states.push_back(s);
   }
   OperatingPoint op;
-  const FlightCondition& c = trim.condition;
+  const FreeFlightCondition& c = trim.condition;
   op.set("speed", c.speed, "m/s");
   op.set("flight_path_angle", c.flight_path_angle, "rad");
   op.set("sideslip", c.sideslip, "rad");

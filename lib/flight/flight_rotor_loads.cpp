@@ -65,7 +65,7 @@ FlightRotorLoads flight_rotor_loads(const FlightRotor& r, const Eigen::Vector3d&
   const double vt = p.rotor_speed * p.radius;
   FlightRotorLoads out;
   out.advance_ratio = std::hypot(a(0), a(1)) / vt;
-  out.climb_inflow = -a(2) / vt;
+  out.climb_inflow = -a(2) / vt + 0.0;  // + 0.0: no -0 in reports
   const double mu = out.advance_ratio, lc = out.climb_inflow;
   Vector w = Vector::Zero(3);
   w << a(0), a(1), a(2);

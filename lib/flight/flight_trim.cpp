@@ -44,7 +44,7 @@ struct Point {
   PilotControls pilot;
 };
 
-Point point_at(const FlightCondition& c, const Eigen::Matrix<double, 6, 1>& z) {
+Point point_at(const FreeFlightCondition& c, const Eigen::Matrix<double, 6, 1>& z) {
   Point p;
   p.pilot = z.head<4>();
   p.x.setZero();
@@ -57,7 +57,7 @@ Point point_at(const FlightCondition& c, const Eigen::Matrix<double, 6, 1>& z) {
 
 }  // namespace
 
-Eigen::Vector3d flight_velocity(const FlightCondition& c, double phi, double theta) {
+Eigen::Vector3d flight_velocity(const FreeFlightCondition& c, double phi, double theta) {
   const double V = c.speed, b = c.sideslip, g = c.flight_path_angle;
   if (V == 0) return Eigen::Vector3d::Zero();
   // Climb rate: V cos(beta) (cos(alpha) sin(theta) - sin(alpha) cos(phi) cos(theta))
@@ -77,7 +77,7 @@ Eigen::Vector3d flight_velocity(const FlightCondition& c, double phi, double the
 }
 
 FlightTrim trim_free_flight(const FreeFlightModel& model, const FlightTrimSpec& spec) {
-  const FlightCondition& c = spec.condition;
+  const FreeFlightCondition& c = spec.condition;
   if (!(c.speed >= 0) || !std::isfinite(c.speed))
     throw InputError("free-flight trim: speed = " + format_double(c.speed) +
                      ", expected >= 0 (m/s)");

@@ -17,7 +17,7 @@
 
 namespace ase {
 
-struct FlightCondition {
+struct FreeFlightCondition {
   double speed = 0;              ///< V, m/s (>= 0), relative to the still air
   double flight_path_angle = 0;  ///< gamma, rad, climb positive, |gamma| < pi/2
   double sideslip = 0;           ///< beta, rad, wind from the right positive
@@ -25,7 +25,7 @@ struct FlightCondition {
 };
 
 struct FlightTrimSpec {
-  FlightCondition condition;
+  FreeFlightCondition condition;
   /// Unknowns, from collective, longitudinal_cyclic, lateral_cyclic, pedal, pitch, roll; the
   /// others stay at their start values.
   std::vector<std::string> variables = {
@@ -52,7 +52,7 @@ struct FlightTrim {
   /// Without convergence: the target with the largest remaining residual, its value and unit and
   /// its size relative to its scale (or the rotor that did not converge).
   std::string message;
-  FlightCondition condition;
+  FreeFlightCondition condition;
   FlightState state = FlightState::Zero();
   PilotControls pilot = PilotControls::Zero();
   FlightLoads loads;                       ///< rotor loads at the trim
@@ -63,7 +63,7 @@ struct FlightTrim {
 
 /// Body velocity (u, v, w) in the flight condition at attitudes phi, theta. Throws InputError
 /// when the climb rate cannot be reached at these attitudes and sideslip.
-Eigen::Vector3d flight_velocity(const FlightCondition& c, double phi, double theta);
+Eigen::Vector3d flight_velocity(const FreeFlightCondition& c, double phi, double theta);
 
 /// Trims the aircraft. Newton's method with a central-difference Jacobian (2 load evaluations
 /// per variable per iteration) and a minimum-norm step when there are fewer targets than

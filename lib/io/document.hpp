@@ -221,7 +221,7 @@ class Document {
 
 /// The file kinds asekit reads, in the order docs/file-formats.md lists them: state_space,
 /// second_order, periodic, structure, gaf, rational_fit, aeroelastic, rotor, tuning,
-/// gust_study, rlocus_study, campbell.
+/// gust_study, rlocus_study, campbell, free_flight.
 const std::vector<std::string>& file_kinds();
 
 /// Document::load(path).kind(fallback) for files with a YAML or JSON extension; `fallback` for

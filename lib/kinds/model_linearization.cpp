@@ -6,6 +6,7 @@
 #include "asekit/aeroelastic/flight_parameters.hpp"
 #include "asekit/core/error.hpp"
 #include "asekit/core/linearize.hpp"
+#include "asekit/flight/free_flight_file.hpp"
 #include "asekit/io/number_format.hpp"
 #include "asekit/rotor/rotor_file.hpp"
 #include "asekit/rotor/rotor_linearization.hpp"
@@ -75,15 +76,41 @@ ModelLinearization rotor(const std::filesystem::path& path, const ModelLineariza
   return r;
 }
 
+// The 6-DOF flight-dynamics model about the free-flight trim (flight/flight_dynamics.hpp).
+ModelLinearization free_flight(const std::filesystem::path& path,
+                               const ModelLinearizationOptions& o) {
+  if (o.finite_differences || o.relative_step > 0.0 || !o.steps.empty() || o.azimuths > 0 ||
+      o.direct_deflection || o.open_loop)
+    throw InputError(path.string() +
+                     ": finite-difference options, azimuths, direct deflection and open loop do "
+                     "not apply to a free-flight model (its derivatives are central differences "
+                     "of converged rotor solutions, docs/free-flight.md)");
+  FreeFlightSpec spec = read_free_flight_spec(path);
+  for (const OperatingParameter& p : parse_operating_point(o.at, "--at").parameters)
+    apply_free_flight_override(spec, p.name, p.value);
+  const FreeFlightModel model(spec.vehicle);
+  const FlightTrim trim = trim_free_flight(model, spec.trim);
+  if (!trim.converged) throw NumericalError(path.string() + ": " + trim.message);
+  StateSpace ss = flight_dynamics_model(model, trim, stability_derivatives(model, trim));
+  ss.operating_point().set_info("source", path.string());
+  std::ostringstream m;
+  m << spec.name << " trimmed at V = " << format_double(trim.condition.speed)
+    << " m/s, gamma = " << format_double(trim.condition.flight_path_angle)
+    << " rad: 6-DOF flight-dynamics model, " << ss.num_states() << " states, " << ss.num_inputs()
+    << " pilot controls";
+  return {AnyModel(std::move(ss)), {}, m.str()};
+}
+
 }  // namespace
 
 ModelLinearization linearize_model_file(const std::filesystem::path& path,
                                         const ModelLinearizationOptions& options) {
   if (is_aeroelastic_file(path)) return aeroelastic(path, options);
+  if (is_free_flight_file(path)) return free_flight(path, options);
   if (!is_rotor_file(path))
     throw InputError(path.string() +
                      ": not a model that can be linearized (expected a YAML file with "
-                     "'kind: rotor' or 'kind: aeroelastic')");
+                     "'kind: rotor', 'kind: aeroelastic' or 'kind: free_flight')");
   if (options.direct_deflection || options.open_loop)
     throw InputError(path.string() +
                      ": direct deflection and open loop apply to aeroelastic models");

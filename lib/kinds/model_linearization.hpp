@@ -5,7 +5,9 @@
 /// the flight condition of the operating-point table (aeroelastic/flight_parameters.hpp); a
 /// rotor model (kind: rotor) is trimmed and gives the periodic A(psi), B(psi), G(psi), C(psi),
 /// D(psi) at the azimuth stations of the trim orbit (rotor/rotor_linearization.hpp), every
-/// signal tagged with frame, blade and derivative order.
+/// signal tagged with frame, blade and derivative order; a free-flight model (kind:
+/// free_flight) is trimmed and gives the 6-DOF flight-dynamics StateSpace with the quasistatic
+/// rotors (flight/flight_dynamics.hpp; `at`: speed, flight_path_angle, sideslip).
 
 #include <filesystem>
 #include <string>
