@@ -61,3 +61,38 @@ TEST(HoverDerivativesValidation, HeaveDampingAndCollectiveDerivativeMatchMomentu
 
 }  // namespace
 }  // namespace ase
+
+namespace ase {
+namespace {
+
+// Heave damping in forward flight, the high-speed form of the same theory: with the Glauert
+// inflow lambda_i = C_T / (2 sqrt(mu^2 + lambda^2)) ~ C_T / (2 mu) for lambda << mu and the
+// blade-element dC_T = -(sigma a / 4) dlambda (uniform inflow; the reverse-flow terms are
+// O(mu^4)),
+//   dC_T/dlambda_c = -2 sigma a mu / (8 mu + sigma a),  Z_w = rho pi R^2 (Omega R) dC_T/dlambda_c
+// (Johnson, Helicopter Theory, 1980, ch. 15; Padfield, Helicopter Flight Dynamics, 2007, ch. 4).
+// Neglected: (lambda/mu)^2 in the inflow's sensitivity (about 1 % at mu = 0.3), coning
+// (0.3 %), the body pitch between w and the shaft (cos theta, 0.1 %); tolerance 3 %.
+TEST(ForwardFlightDerivativesValidation, HeaveDampingAtMu03MatchesTheHighSpeedForm) {
+  const FreeFlightModel m(test::test_single_rotor_vehicle());
+  FlightTrimSpec s;
+  s.condition.speed = 60;  // mu = 0.3
+  s.variables = {"collective", "longitudinal_cyclic", "pitch"};
+  s.targets = {"X", "Z", "M"};
+  s.pilot_start(0) = 0.12;
+  const FlightTrim t = trim_free_flight(m, s);
+  ASSERT_TRUE(t.converged) << t.message;
+  DerivativeSteps steps;
+  const StabilityDerivatives d = stability_derivatives(m, t, steps);
+  const RotorParameters& p = m.vehicle().rotors[0].rotor;
+  const double pi = std::numbers::pi, R = p.radius, vt = p.rotor_speed * R;
+  const double sigma = p.num_blades * p.chord / (pi * R), a = p.lift_slope;
+  const double mu = t.loads.rotors[0].advance_ratio;
+  const double Zw = p.air_density * pi * R * R * vt * (-2 * sigma * a * mu / (8 * mu + sigma * a));
+  EXPECT_NEAR(mu, 0.3, 0.01);
+  EXPECT_NEAR(d.state(2, 2), Zw, 0.03 * std::abs(Zw)) << "Z_w (N/(m/s)) at mu = " << mu;
+  std::printf("mu = %.4f: Z_w = %.6g N/(m/s) (high-speed form %.6g)\n", mu, d.state(2, 2), Zw);
+}
+
+}  // namespace
+}  // namespace ase
