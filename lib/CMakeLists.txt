@@ -44,7 +44,7 @@ ase_domain(aeroelastic DEPS asekit_aero asekit_panel asekit_structure asekit_ana
            asekit_io)
 ase_domain(rotor DEPS asekit_linalg asekit_io asekit_structure asekit_periodic)
 # The helicopter in free flight (docs/free-flight.md): airframe rigid body with quasistatic rotors.
-ase_domain(flight DEPS asekit_rotor asekit_structure asekit_linalg asekit_io)
+ase_domain(flight DEPS asekit_rotor asekit_structure asekit_analysis asekit_linalg asekit_io)
 ase_domain(reduce DEPS asekit_linalg asekit_analysis)
 # The tuning specification (control/tuning_spec.hpp) reads tuning files with io/document.hpp.
 ase_domain(control DEPS asekit_analysis asekit_io PkgConfig::IPOPT PkgConfig::NLOPT)

@@ -7,6 +7,8 @@
 #include "asekit/aeroelastic/flight_parameters.hpp"
 #include "asekit/aeroelastic/relinearizable_aeroelastic.hpp"
 #include "asekit/core/error.hpp"
+#include "asekit/flight/free_flight_file.hpp"
+#include "asekit/flight/relinearizable_free_flight.hpp"
 #include "asekit/rotor/relinearizable_rotor.hpp"
 #include "asekit/rotor/rotor_file.hpp"
 
@@ -23,6 +25,11 @@ const std::vector<RelinearizerEntry>& builtin_kinds() {
        "rotor model file (kind: rotor): rotor_speed, advance_ratio, theta0, ... (trimmed, MBC, "
        "azimuth-averaged)",
        [](const std::filesystem::path& p) { return is_rotor_file(p); }, open_rotor_relinearizable},
+      {"free_flight",
+       "free-flight model file (kind: free_flight): speed, flight_path_angle, sideslip (trimmed, "
+       "6-DOF flight-dynamics model)",
+       [](const std::filesystem::path& p) { return is_free_flight_file(p); },
+       open_free_flight_relinearizable},
   };
   return kinds;
 }

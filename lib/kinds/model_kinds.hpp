@@ -4,8 +4,9 @@
 /// and tuning can vary an operating-point parameter of a model file, not only a loop gain.
 ///
 /// The built-in kinds are part of this domain by construction: `aeroelastic` (files with
-/// `kind: aeroelastic`, aeroelastic/relinearizable_aeroelastic.hpp) and `rotor` (`kind: rotor`,
-/// rotor/relinearizable_rotor.hpp) are listed in model_kinds.cpp, which depends on both
+/// `kind: aeroelastic`, aeroelastic/relinearizable_aeroelastic.hpp), `rotor` (`kind: rotor`,
+/// rotor/relinearizable_rotor.hpp) and `free_flight` (`kind: free_flight`,
+/// flight/relinearizable_free_flight.hpp) are listed in model_kinds.cpp, which depends on these
 /// domains, so a program that links asekit gets them without any call. (Self-registering
 /// objects would not do: the domains are static libraries, and the linker drops an object file
 /// that nothing references together with its static initializer.) A program may add kinds of
@@ -36,8 +37,8 @@ struct RelinearizerEntry {
 /// Thread-safe.
 void register_relinearizer(RelinearizerEntry entry);
 
-/// Names of the kinds: the built-in ones (aeroelastic, rotor), then the registered ones in
-/// registration order.
+/// Names of the kinds: the built-in ones (aeroelastic, rotor, free_flight), then the registered
+/// ones in registration order.
 std::vector<std::string> relinearizer_names();
 
 /// Opens `path` with the first kind that accepts it (built-in kinds first); nullptr when no

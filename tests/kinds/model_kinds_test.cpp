@@ -3,6 +3,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "asekit/core/error.hpp"
 #include "asekit/kinds/model_kinds.hpp"
 #include "support/test_support.hpp"
@@ -32,6 +34,23 @@ TEST(ModelKinds, BuiltInKindsNeedNoRegistration) {
       open_relinearizable(test::source_dir() / "models/ground_resonance/rotor.yaml", "rotor_speed");
   ASSERT_TRUE(rotor);
   EXPECT_THAT(rotor->parameters(), Contains("rotor_speed"));
+}
+
+TEST(ModelKinds, FreeFlightKindSweepsTheFlightCondition) {
+  EXPECT_THAT(relinearizer_names(), Contains("free_flight"));
+  const auto heli = open_relinearizable(
+      test::source_dir() / "models/helicopter_free_flight/helicopter.yaml", "speed");
+  ASSERT_TRUE(heli);
+  EXPECT_THAT(heli->parameters(), Contains("flight_path_angle"));
+  EXPECT_EQ(heli->nominal().get("speed"), 0.0);
+  OperatingPoint at;
+  at.set("speed", 20.0);
+  const StateSpace ss = heli->linearize(at);
+  EXPECT_EQ(ss.num_states(), 9);
+  EXPECT_EQ(ss.operating_point().get("speed"), 20.0);
+  // Trimmed at 20 m/s: the body velocity has that magnitude.
+  const double u = *ss.operating_point().get("u"), w = *ss.operating_point().get("w");
+  EXPECT_NEAR(std::hypot(u, w), 20.0, 1e-9);
 }
 
 TEST(ModelKinds, PlainModelIsNotRelinearizableAndNamesTheKinds) {
