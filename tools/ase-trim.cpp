@@ -28,7 +28,7 @@ int main(int argc, char** argv) {
       ->required();
   app.add_option("--at", at,
                  "operating-point overrides, e.g. rotor_speed=30,advance_ratio=0.2 (rotor) or "
-                 "speed=40,flight_path_angle=0.05 (free flight)");
+                 "speed=40,flight_path_angle=0.05,turn_rate=0.1 (free flight)");
   app.add_flag("--derivatives", derivatives,
                "free flight: add the stability and control derivatives table");
   app.add_option("--harmonics", harmonics_count, "harmonics of each displacement state to report")

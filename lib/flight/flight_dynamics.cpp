@@ -86,6 +86,10 @@ StateSpace flight_dynamics_model(const FreeFlightModel& model, const FlightTrim&
   op.set("speed", c.speed, "m/s");
   op.set("flight_path_angle", c.flight_path_angle, "rad");
   op.set("sideslip", c.sideslip, "rad");
+  op.set("turn_rate", c.turn_rate, "rad/s");
+  op.set("p", trim.state(3), "rad/s");
+  op.set("q", trim.state(4), "rad/s");
+  op.set("r", trim.state(5), "rad/s");
   op.set("pitch", trim.state(7), "rad");
   op.set("roll", trim.state(6), "rad");
   op.set("u", trim.state(0), "m/s");

@@ -52,6 +52,8 @@ Point point_at(const FreeFlightCondition& c, const Eigen::Matrix<double, 6, 1>& 
   p.x(6) = z(5);
   p.x(7) = z(4);
   p.x(8) = c.heading;
+  const double st = std::sin(z(4)), ct = std::cos(z(4)), sp = std::sin(z(5)), cp = std::cos(z(5));
+  p.x.segment<3>(3) = c.turn_rate * Eigen::Vector3d(-st, sp * ct, cp * ct);
   return p;
 }
 
@@ -84,6 +86,11 @@ FlightTrim trim_free_flight(const FreeFlightModel& model, const FlightTrimSpec& 
   if (!(std::abs(c.flight_path_angle) < std::numbers::pi / 2))
     throw InputError("free-flight trim: flight_path_angle = " + format_double(c.flight_path_angle) +
                      ", expected |gamma| < pi/2 (rad)");
+  if (!std::isfinite(c.turn_rate) || (c.turn_rate != 0 && c.speed == 0))
+    throw InputError("free-flight trim: turn_rate = " + format_double(c.turn_rate) +
+                     " rad/s with speed = " + format_double(c.speed) +
+                     " m/s, expected a turn at a positive speed (a turn on the spot is a yaw "
+                     "rotation, not a steady turn)");
   const std::vector<int> var = indices(spec.variables, kVariables, "variable");
   const std::vector<int> tgt = indices(spec.targets, kTargets, "target");
   if (tgt.size() > var.size())
@@ -113,7 +120,10 @@ FlightTrim trim_free_flight(const FreeFlightModel& model, const FlightTrimSpec& 
     const Point p = point_at(c, zz);
     Eval e;
     e.loads = model.loads(p.x, p.pilot, start);
-    e.all = e.loads.total + gravity_loads(v.airframe, v.gravity, p.x(6), p.x(7));
+    // Steady motion: m V' and I omega' (the loads with the weight when omega = 0).
+    const FlightState d = rigid_body_rates(v.airframe, v.gravity, p.x, e.loads.total);
+    e.all.head<3>() = v.airframe.mass * d.segment<3>(0);
+    e.all.tail<3>() = v.airframe.inertia * d.segment<3>(3);
     e.r.resize(n);
     for (Eigen::Index k = 0; k < n; ++k) e.r(k) = e.all(tgt[k]) / scale(tgt[k]);
     return e;

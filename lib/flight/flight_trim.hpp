@@ -1,14 +1,17 @@
 #pragma once
 /// @file
 /// Free-flight trim (docs/free-flight.md): the pilot controls and the pitch and roll attitudes
-/// that bring the aircraft to force and moment equilibrium in steady straight flight (hover,
-/// level flight, climb or descent at a flight-path angle), with the periodic rotor solutions
-/// nested inside (flight_rotor_loads.hpp). Steady turns are not done yet.
+/// that bring the aircraft to steady flight (hover, level flight, climb or descent at a
+/// flight-path angle, and a steady turn at a turn rate), with the periodic rotor solutions
+/// nested inside (flight_rotor_loads.hpp).
 ///
 /// The flight state follows from the condition and the attitudes: with heading psi, pitch
 /// theta, roll phi and sideslip beta, the body velocity is V (cos alpha cos beta, sin beta,
 /// sin alpha cos beta) with the angle of attack alpha that gives the climb rate V sin(gamma) in
-/// earth axes; p = q = r = 0.
+/// earth axes; the body rates are those of a turn at the rate Omega about the earth vertical,
+/// (p, q, r) = Omega (-sin theta, sin phi cos theta, cos phi cos theta) (zero without a turn).
+/// The equilibrium is steady motion: the body-axis accelerations vanish, so the force residual
+/// is m V' = F + m g_b - m omega x V and the moment residual I omega' = M - omega x I omega.
 
 #include <string>
 #include <vector>
@@ -22,6 +25,7 @@ struct FreeFlightCondition {
   double flight_path_angle = 0;  ///< gamma, rad, climb positive, |gamma| < pi/2
   double sideslip = 0;           ///< beta, rad, wind from the right positive
   double heading = 0;            ///< psi, rad (has no effect on the equilibrium)
+  double turn_rate = 0;          ///< Omega, rad/s about the earth vertical, right turn positive
 };
 
 struct FlightTrimSpec {
@@ -30,8 +34,8 @@ struct FlightTrimSpec {
   /// others stay at their start values.
   std::vector<std::string> variables = {
       "collective", "longitudinal_cyclic", "lateral_cyclic", "pedal", "pitch", "roll"};
-  /// Equilibrium equations to meet, from X, Y, Z (force with the weight, N), L, M, N (moment
-  /// about the c.g., N m); at most as many as variables.
+  /// Equilibrium equations to meet, from X, Y, Z (force with the weight and the inertial
+  /// terms, N), L, M, N (moment about the c.g., N m); at most as many as variables.
   std::vector<std::string> targets = {"X", "Y", "Z", "L", "M", "N"};
   PilotControls pilot_start = PilotControls::Zero();  ///< rad
   double pitch_start = 0, roll_start = 0;             ///< rad
@@ -68,7 +72,8 @@ Eigen::Vector3d flight_velocity(const FreeFlightCondition& c, double phi, double
 /// Trims the aircraft. Newton's method with a central-difference Jacobian (2 load evaluations
 /// per variable per iteration) and a minimum-norm step when there are fewer targets than
 /// variables, halved while the residual grows. Throws InputError for unknown variable or target
-/// names, repeated names, more targets than variables, a negative speed or |gamma| >= pi/2.
+/// names, repeated names, more targets than variables, a negative speed, |gamma| >= pi/2 or a
+/// turn rate with zero speed.
 /// A trim that does not converge returns converged = false with the message.
 FlightTrim trim_free_flight(const FreeFlightModel& model, const FlightTrimSpec& spec);
 

@@ -80,11 +80,14 @@ FreeFlightSpec read_free_flight_spec(const std::filesystem::path& path) {
     (inertia ? af["inertia"] : mass ? af["mass"] : root).fail(m);
   }
   const Node c = root["condition"];
-  c.keys({"speed", "flight_path_angle", "sideslip"});
+  c.keys({"speed", "flight_path_angle", "sideslip", "turn_rate"});
   FlightTrimSpec& t = s.trim;
   t.condition.speed = c["speed"].number_or(0);
   t.condition.flight_path_angle = c["flight_path_angle"].number_or(0);
   t.condition.sideslip = c["sideslip"].number_or(0);
+  t.condition.turn_rate = c["turn_rate"].number_or(0);
+  if (t.condition.turn_rate != 0 && t.condition.speed == 0)
+    c["turn_rate"].fail_expected("0 at zero speed (a steady turn needs a speed)");
   const Node tr = root["trim"];
   tr.keys({"variables", "targets", "start", "max_iterations", "tolerance"});
   if (tr["variables"].exists()) t.variables = tr["variables"].texts();
@@ -112,9 +115,11 @@ void apply_free_flight_override(FreeFlightSpec& s, const std::string& name, doub
     c.flight_path_angle = value;
   else if (name == "sideslip")
     c.sideslip = value;
+  else if (name == "turn_rate")
+    c.turn_rate = value;
   else
     throw InputError("--at: unknown parameter '" + name +
-                     "'; a free-flight model takes speed, flight_path_angle, sideslip");
+                     "'; a free-flight model takes speed, flight_path_angle, sideslip, turn_rate");
 }
 
 ResultDocument free_flight_trim_report(const FreeFlightSpec& spec, const FreeFlightModel& model,
@@ -128,6 +133,7 @@ ResultDocument free_flight_trim_report(const FreeFlightSpec& spec, const FreeFli
   summary.add_row({std::string("speed"), t.condition.speed, ms});
   summary.add_row({std::string("flight_path_angle"), t.condition.flight_path_angle, rad});
   summary.add_row({std::string("sideslip"), t.condition.sideslip, rad});
+  summary.add_row({std::string("turn_rate"), t.condition.turn_rate, std::string("rad/s")});
   summary.add_row({std::string("pitch"), t.state(7), rad});
   summary.add_row({std::string("roll"), t.state(6), rad});
   summary.add_row({std::string("u"), t.state(0), ms});

@@ -32,17 +32,17 @@ FreeFlightSpec read_free_flight_spec(const std::filesystem::path& path);
 bool is_free_flight_file(const std::filesystem::path& path);
 
 /// Applies a `name=value` override of the flight condition: speed (m/s), flight_path_angle,
-/// sideslip (rad). @throws InputError listing these for another name.
+/// sideslip (rad), turn_rate (rad/s). @throws InputError listing these for another name.
 void apply_free_flight_override(FreeFlightSpec& spec, const std::string& name, double value);
 
 /// The trim report as result tables (what ase-trim writes for a free-flight file):
-/// - `summary`: quantity, value, unit: speed, flight_path_angle, sideslip, pitch, roll, u, v, w,
-///   iterations;
+/// - `summary`: quantity, value, unit: speed, flight_path_angle, sideslip, turn_rate, pitch,
+///   roll, u, v, w, iterations;
 /// - `controls`: control, value, unit: the pilot controls, then each rotor's theta0, theta1c,
 ///   theta1s (`main.theta0`);
 /// - `rotors`: rotor, thrust, torque, advance_ratio, climb_inflow, induced_inflow, force_x/y/z,
 ///   moment_x/y/z (body axes, about the c.g.);
-/// - `residuals`: target, value, unit (X..N with the weight);
+/// - `residuals`: target, value, unit (X..N: m V' and I omega' at the trim);
 /// - `history`: iteration, residual (largest scaled target residual);
 /// - `derivatives` when `derivatives` is given (flight_dynamics.hpp derivative_table()).
 /// Metadata: model, converged, message when not converged. Cost O(rotors + iterations).

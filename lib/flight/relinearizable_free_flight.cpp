@@ -14,7 +14,7 @@ class FreeFlightRelinearizable final : public RelinearizableModel {
       : spec_(std::move(spec)), model_(spec_.vehicle) {}
 
   std::vector<std::string> parameters() const override {
-    return {"speed", "flight_path_angle", "sideslip"};
+    return {"speed", "flight_path_angle", "sideslip", "turn_rate"};
   }
 
   OperatingPoint nominal() const override {
@@ -22,6 +22,7 @@ class FreeFlightRelinearizable final : public RelinearizableModel {
     op.set("speed", spec_.trim.condition.speed, "m/s");
     op.set("flight_path_angle", spec_.trim.condition.flight_path_angle, "rad");
     op.set("sideslip", spec_.trim.condition.sideslip, "rad");
+    op.set("turn_rate", spec_.trim.condition.turn_rate, "rad/s");
     return op;
   }
 

@@ -14,7 +14,7 @@
 
 namespace ase {
 
-/// Parameters: speed (m/s), flight_path_angle, sideslip (rad).
+/// Parameters: speed (m/s), flight_path_angle, sideslip (rad), turn_rate (rad/s).
 /// @throws InputError from read_free_flight_spec (file, line, key). linearize() throws
 /// NumericalError naming the file and the remaining trim residual when the trim does not
 /// converge. Cost of linearize(): one free-flight trim and 20 load evaluations.

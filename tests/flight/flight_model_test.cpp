@@ -118,6 +118,19 @@ TEST(FreeFlightBadInput, MoreTargetsThanVariables) {
   EXPECT_THROW(trim_free_flight(m, s), InputError);
 }
 
+TEST(FreeFlightBadInput, TurnWithZeroSpeed) {
+  const FreeFlightModel m(test::test_helicopter());
+  FlightTrimSpec s;
+  s.condition.turn_rate = 0.1;
+  try {
+    trim_free_flight(m, s);
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("turn_rate = 0.1 rad/s with speed = 0"), std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(FreeFlightMirror, ClockwiseRotorIsTheMirrorImage) {
   // The same rotor turning the other way: thrust and in-plane force along the flow are equal,
   // the side force and the torque reaction change sign.
@@ -190,6 +203,33 @@ TEST(FreeFlightTrim, LevelFlightAndClimbMeetTheFlightPathAndEquilibrium) {
   // Climbing takes more power: more main-rotor torque and collective.
   EXPECT_GT(up.loads.rotors[0].torque, level.loads.rotors[0].torque);
   EXPECT_GT(up.pilot(0), level.pilot(0));
+}
+
+TEST(FreeFlightTrim, CoordinatedTurnBanksToTheCentripetalAcceleration) {
+  // A level turn at V = 30 m/s, Omega = 0.1 rad/s with zero sideslip: the rotor force, nearly
+  // along the body's -z, must supply the weight and m V Omega toward the turn's centre, so the
+  // bank angle is atan(V Omega / g) (plus the level-flight roll that balances the tail rotor).
+  const FreeFlightModel m(test::test_helicopter());
+  FlightTrimSpec s;
+  s.pilot_start << 0.15, 0, 0, 0.1;
+  s.condition.speed = 30;
+  const FlightTrim level = trim_free_flight(m, s);
+  ASSERT_TRUE(level.converged) << level.message;
+  s.condition.turn_rate = 0.1;
+  s.pilot_start = level.pilot;
+  s.pitch_start = level.state(7);
+  s.roll_start = level.state(6) + 0.3;
+  const FlightTrim turn = trim_free_flight(m, s);
+  ASSERT_TRUE(turn.converged) << turn.message;
+  const double g = m.vehicle().gravity, bank = std::atan(30 * 0.1 / g);
+  EXPECT_NEAR(turn.state(6) - level.state(6), bank, 0.03);
+  // The body rates are the turn rate about the vertical; a right turn yaws right.
+  const double th = turn.state(7), ph = turn.state(6);
+  EXPECT_NEAR(turn.state(5), 0.1 * std::cos(ph) * std::cos(th), 1e-12);
+  EXPECT_GT(turn.state(5), 0);
+  // Steady: all accelerations vanish (the residual includes omega x V and omega x I omega).
+  const FlightState d = rigid_body_rates(m.vehicle().airframe, g, turn.state, turn.loads.total);
+  EXPECT_LT(d.head<6>().norm(), 1e-5);
 }
 
 TEST(FreeFlightTrim, NonConvergenceNamesTheResidual) {

@@ -62,6 +62,8 @@ TEST(FreeFlightFile, BadInputsNameTheKey) {
                        "variables: [collective]\n  targets: [Z, M]"),
                {"helicopter.yaml:", "/trim", "2 targets but 1 variables"});
   expect_error(variant("speed: 0.0", "sped: 0.0"), {"helicopter.yaml:", "sped"});
+  expect_error(variant("speed: 0.0", "speed: 0.0\n  turn_rate: 0.1"),
+               {"helicopter.yaml:", "/condition/turn_rate", "found 0.1", "needs a speed"});
 }
 
 }  // namespace
