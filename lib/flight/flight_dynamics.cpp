@@ -22,6 +22,7 @@ StabilityDerivatives stability_derivatives(const FreeFlightModel& model, const F
   StabilityDerivatives d;
   d.rotor_state.assign(nr, Eigen::Matrix<double, 6, 6>::Zero());
   d.rotor_control.assign(nr, Eigen::Matrix<double, 6, 4>::Zero());
+  d.rotor_torque = Matrix::Zero(static_cast<Eigen::Index>(nr), 10);
   for (int j = 0; j < 10; ++j) {
     const double h = j < 3 ? steps.velocity : j < 6 ? steps.rate : steps.control;
     FlightState xp = trim.state, xm = trim.state;
@@ -45,6 +46,8 @@ StabilityDerivatives stability_derivatives(const FreeFlightModel& model, const F
       d.control.col(j - 6) = col;
     for (size_t i = 0; i < nr; ++i) {
       const BodyLoads ci = (lp.per_rotor[i] - lm.per_rotor[i]) / (2 * h);
+      d.rotor_torque(static_cast<Eigen::Index>(i), j) =
+          (lp.rotors[i].torque - lm.rotors[i].torque) / (2 * h);
       if (j < 6)
         d.rotor_state[i].col(j) = ci;
       else
@@ -129,8 +132,15 @@ ResultTable derivative_table(const FreeFlightModel& model, const StabilityDeriva
       }
   };
   add("total", d.state, d.control);
-  for (size_t i = 0; i < d.rotor_state.size(); ++i)
-    add(model.vehicle().rotors[i].name, d.rotor_state[i], d.rotor_control[i]);
+  for (size_t i = 0; i < d.rotor_state.size(); ++i) {
+    const std::string& name = model.vehicle().rotors[i].name;
+    add(name, d.rotor_state[i], d.rotor_control[i]);
+    if (d.rotor_torque.rows() > static_cast<Eigen::Index>(i))
+      for (int j = 0; j < 10; ++j)
+        t.add_row({name, std::string("Q"), std::string(kColumns[j]),
+                   d.rotor_torque(static_cast<Eigen::Index>(i), j),
+                   std::string("N*m/(") + kColumnUnits[j] + ")"});
+  }
   return t;
 }
 

@@ -29,6 +29,9 @@ struct StabilityDerivatives {
   Eigen::Matrix<double, 6, 4> control;                     ///< d(X..N)/d(pilot controls)
   std::vector<Eigen::Matrix<double, 6, 6>> rotor_state;    ///< each rotor's share
   std::vector<Eigen::Matrix<double, 6, 4>> rotor_control;  ///< each rotor's share
+  /// Each rotor's aerodynamic torque Q (N m, period average) per column: u..r, then the pilot
+  /// controls (one row per rotor, 10 columns).
+  Matrix rotor_torque;
 };
 
 /// Derivatives about a converged trim. Cost: 20 load evaluations (2 per column), each one
@@ -45,8 +48,8 @@ StateSpace flight_dynamics_model(const FreeFlightModel& model, const FlightTrim&
                                  const StabilityDerivatives& d);
 
 /// The derivative table `derivatives` in long form, columns component (`total` or a rotor's
-/// name), force (X..N), variable (u..r, the pilot controls), value, unit (e.g. N/(m/s),
-/// N*m/(rad/s)): 60 rows per component. Cost O(rows).
+/// name), force (X..N, and Q for a rotor's torque), variable (u..r, the pilot controls), value,
+/// unit (e.g. N/(m/s), N*m/(rad/s)): 60 rows for the total, 70 per rotor. Cost O(rows).
 ResultTable derivative_table(const FreeFlightModel& model, const StabilityDerivatives& d);
 
 }  // namespace ase

@@ -14,7 +14,9 @@
 //   dC_T/dlambda_c = -2 sigma a lambda_h / (16 lambda_h + sigma a),
 //   dC_T/dtheta0   = (8 / 3) sigma a lambda_h / (16 lambda_h + sigma a).
 // With body z down, w = -V_c and Z = -T for an upright shaft:
-//   Z_w = rho pi R^2 (Omega R) dC_T/dlambda_c,  Z_theta0 = -rho pi R^2 (Omega R)^2 dC_T/dtheta0.
+//   Z_w = rho pi R^2 (Omega R) dC_T/dlambda_c,  Z_theta0 = -rho pi R^2 (Omega R)^2 dC_T/dtheta0,
+// and the torque's control derivative from C_Q = lambda C_T (the induced torque; no profile
+// drag): dC_Q/dtheta0 = (3/2) lambda_h dC_T/dtheta0.
 // Departures of the model from the assumptions: the blade cones (beta_0 ~ 0.05 rad here), which
 // turns the section lift by cos(beta_0) and the inflow seen by the blade by cos(beta_0):
 // O(beta_0^2) = 0.3 %; the tolerance is 1.5 %.
@@ -51,12 +53,19 @@ TEST(HoverDerivativesValidation, HeaveDampingAndCollectiveDerivativeMatchMomentu
 
   EXPECT_NEAR(d.state(2, 2), Zw, 0.015 * std::abs(Zw)) << "Z_w (N/(m/s))";
   EXPECT_NEAR(d.control(2, 0), Zth, 0.015 * std::abs(Zth)) << "Z_theta0 (N/rad)";
+  // Torque: in hover with uniform inflow and no profile drag C_Q = lambda C_T, and with
+  // dlambda = dC_T / (4 lambda_h) from momentum, dC_Q/dtheta0 = (3/2) lambda_h dC_T/dtheta0;
+  // Q = rho A (Omega R)^2 R C_Q.
+  const double Qth = p.air_density * A * vt * vt * R * 1.5 * lh * dct_dth;
+  EXPECT_NEAR(d.rotor_torque(0, 6), Qth, 0.015 * Qth) << "Q_theta0 (N m/rad)";
   // The heave mode of the 6-DOF model is the real root Z_w / m.
   const StateSpace ss = flight_dynamics_model(m, t, d);
   EXPECT_NEAR(ss.A()(2, 2), Zw / m.vehicle().airframe.mass,
               0.015 * std::abs(Zw) / m.vehicle().airframe.mass);
-  std::printf("hover: Z_w = %.6g N/(m/s) (closed form %.6g), Z_theta0 = %.6g N/rad (%.6g)\n",
-              d.state(2, 2), Zw, d.control(2, 0), Zth);
+  std::printf(
+      "hover: Z_w = %.6g N/(m/s) (closed form %.6g), Z_theta0 = %.6g N/rad (%.6g), Q_theta0 = "
+      "%.6g N m/rad (%.6g)\n",
+      d.state(2, 2), Zw, d.control(2, 0), Zth, d.rotor_torque(0, 6), Qth);
 }
 
 }  // namespace
