@@ -391,9 +391,9 @@ bool Document::empty() const { return data_->empty; }
 
 const std::vector<std::string>& file_kinds() {
   static const std::vector<std::string> kinds{
-      "state_space", "second_order", "periodic", "structure",  "gaf",          "rational_fit",
-      "aeroelastic", "rotor",        "tuning",   "gust_study", "rlocus_study", "campbell",
-      "free_flight"};
+      "state_space",  "second_order", "periodic",   "structure", "gaf",
+      "rational_fit", "aeroelastic",  "rotor",      "tuning",    "gust_study",
+      "rlocus_study", "campbell",     "free_flight"};
   return kinds;
 }
 
