@@ -103,7 +103,8 @@ StateSpace flight_dynamics_model(const FreeFlightModel& model, const FlightTrim&
   op.set("mass", v.airframe.mass, "kg");
   op.set("gravity", v.gravity, "m/s^2");
   for (size_t i = 0; i < v.rotors.size(); ++i) {
-    const std::string p = v.rotors[i].name + ".";
+    // NAME_quantity: operating-point names stay identifiers (MATLAB struct fields).
+    const std::string p = v.rotors[i].name + "_";
     const FlightRotorLoads& l = trim.loads.rotors[i];
     op.set(p + "rotor_speed", v.rotors[i].rotor.rotor_speed, "rad/s");
     op.set(p + "rho", v.rotors[i].rotor.air_density, "kg/m^3");

@@ -43,7 +43,8 @@ StabilityDerivatives stability_derivatives(const FreeFlightModel& model, const F
 
 /// The 6-DOF state-space model (outputs = states) with signal names and units and the trim's
 /// operating point: speed, flight_path_angle, sideslip, pitch, roll, the pilot controls, the
-/// mass and each rotor's speed, density, thrust and inflow. Cost O(1).
+/// mass and per rotor NAME_rotor_speed, NAME_rho, NAME_thrust, NAME_torque, NAME_advance_ratio,
+/// NAME_induced_inflow. Cost O(1).
 StateSpace flight_dynamics_model(const FreeFlightModel& model, const FlightTrim& trim,
                                  const StabilityDerivatives& d);
 

@@ -1,5 +1,8 @@
 #include "asekit/flight/free_flight_file.hpp"
 
+#include <algorithm>
+#include <cctype>
+
 #include "asekit/core/error.hpp"
 #include "asekit/io/document.hpp"
 #include "asekit/rotor/rotor_file.hpp"
@@ -49,6 +52,17 @@ FreeFlightSpec read_free_flight_spec(const std::filesystem::path& path) {
     rn.keys({"name", "model", "hub", "shaft", "azimuth_origin", "direction"});
     FlightRotor r;
     r.name = rn["name"].text();
+    const bool identifier = !r.name.empty() &&
+                            std::isalpha(static_cast<unsigned char>(r.name[0])) &&
+                            std::all_of(r.name.begin(), r.name.end(), [](char ch) {
+                              return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_';
+                            });
+    if (!identifier)
+      rn["name"].fail_expected(
+          "a name of letters, digits and '_' starting with a letter (it prefixes the rotor's "
+          "operating-point entries, e.g. main_thrust)");
+    for (const FlightRotor& other : v.rotors)
+      if (other.name == r.name) rn["name"].fail_expected("a name no other rotor has");
     r.rotor = read_rotor_spec(rn["model"].path()).rotor;
     r.hub = vec3(rn["hub"], r.hub);
     r.shaft = vec3(rn["shaft"], r.shaft);
@@ -151,7 +165,7 @@ ResultDocument free_flight_trim_report(const FreeFlightSpec& spec, const FreeFli
   for (size_t i = 0; i < rotors.size(); ++i)
     for (int k = 0; k < 3; ++k)
       controls.add_row(
-          {rotors[i].name + "." + rn[k], rc(3 * static_cast<Eigen::Index>(i) + k), rad});
+          {rotors[i].name + "_" + rn[k], rc(3 * static_cast<Eigen::Index>(i) + k), rad});
   ResultTable rt("rotors", {{"rotor", ""},
                             {"thrust", "N"},
                             {"torque", "N*m"},

@@ -22,9 +22,10 @@ struct FreeFlightSpec {
 };
 
 /// Reads a free-flight model file. Cost: the file and each rotor file parsed once.
-/// @throws InputError naming the file, line and key (unknown keys, a rotation direction other
-/// than +1 or -1, a mixing matrix of the wrong size, an inertia that is not positive definite,
-/// unknown trim names, more targets than variables).
+/// @throws InputError naming the file, line and key (unknown keys, a rotor name that is not an
+/// identifier or is repeated, a rotation direction other than +1 or -1, a mixing matrix of the
+/// wrong size, an inertia that is not positive definite, unknown trim names, more targets than
+/// variables).
 FreeFlightSpec read_free_flight_spec(const std::filesystem::path& path);
 
 /// True when the YAML or JSON file declares `kind: free_flight` (false for other kinds and for
@@ -39,7 +40,7 @@ void apply_free_flight_override(FreeFlightSpec& spec, const std::string& name, d
 /// - `summary`: quantity, value, unit: speed, flight_path_angle, sideslip, turn_rate, pitch,
 ///   roll, u, v, w, iterations;
 /// - `controls`: control, value, unit: the pilot controls, then each rotor's theta0, theta1c,
-///   theta1s (`main.theta0`);
+///   theta1s (`main_theta0`);
 /// - `rotors`: rotor, thrust, torque, advance_ratio, climb_inflow, induced_inflow, force_x/y/z,
 ///   moment_x/y/z (body axes, about the c.g.);
 /// - `residuals`: target, value, unit (X..N: m V' and I omega' at the trim);

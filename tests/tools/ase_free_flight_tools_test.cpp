@@ -52,7 +52,7 @@ TEST(AseLinearizeFreeFlight, SixDofModelCarriesNamesUnitsAndTrim) {
   EXPECT_EQ(ss.inputs()[0].name, "collective");
   const OperatingPoint& op = ss.operating_point();
   EXPECT_TRUE(op.get("speed").has_value());
-  EXPECT_TRUE(op.get("main.thrust").has_value());
+  EXPECT_TRUE(op.get("main_thrust").has_value());
   // Gravity in the state matrix: u' = ... - g cos(theta) theta.
   EXPECT_NEAR(ss.A()(0, 7), -9.80665 * std::cos(op.require("pitch")), 1e-9);
   // Heave damping: the real root Z_w / m, negative.
