@@ -6,6 +6,7 @@
 
 #include "asekit/kinds/model_linearization.hpp"
 #include "support/tool_main.hpp"
+#include "support/tool_output.hpp"
 
 int main(int argc, char** argv) {
   using namespace ase;
@@ -50,6 +51,8 @@ int main(int argc, char** argv) {
   app.add_option("-o,--output", output,
                  "file to write (format by extension: .mat, .yaml, .json, ...)")
       ->required();
+  bool quiet = false;
+  tool::add_quiet_option(app, quiet);
   return tool::run(app, argc, argv, [&] {
     ModelLinearizationOptions o;
     o.at = at;

@@ -13,6 +13,7 @@
 #include "asekit/io/number_format.hpp"
 #include "asekit/core/sweep_range.hpp"
 #include "support/tool_main.hpp"
+#include "support/tool_output.hpp"
 
 namespace {
 
@@ -98,6 +99,8 @@ int main(int argc, char** argv) {
   app.add_option("--table", table,
                  "input table for --time table: CSV with two columns time (s), value");
   app.add_option("-o,--output", output, "write to this file instead of stdout");
+  bool quiet = false;  // nothing is reported on stderr; accepted as by every tool
+  ase::tool::add_quiet_option(app, quiet);
   return ase::tool::run(app, argc, argv, [&] {
     if (bode == !shape.empty()) throw InputError("give exactly one of --bode and --time SHAPE");
     const StateSpace sys = read_state_space(plant_file);

@@ -2,7 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "asekit/aero/detail/document_reader.hpp"
+#include "asekit/io/document_reader.hpp"
 #include "asekit/core/error.hpp"
 #include "asekit/io/atomic_file.hpp"
 #include "asekit/io/document.hpp"
@@ -13,7 +13,7 @@ namespace ase {
 namespace {
 
 using json = nlohmann::json;
-using detail::Reader;
+using Reader = DocumentReader;
 
 json matrix_tree(const Matrix& m) {
   json rows = json::array();

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <map>
 
-#include "asekit/aero/detail/document_reader.hpp"
+#include "asekit/io/document_reader.hpp"
 #include "asekit/core/error.hpp"
 #include "asekit/io/atomic_file.hpp"
 #include "asekit/io/csv_table.hpp"
@@ -15,7 +15,7 @@
 
 namespace ase {
 namespace fs = std::filesystem;
-using detail::Reader;
+using Reader = DocumentReader;
 using json = nlohmann::json;
 
 namespace {

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "asekit/aero/detail/document_reader.hpp"
+#include "asekit/io/document_reader.hpp"
 #include "asekit/aero/gaf_file.hpp"
 #include "asekit/aero/strip_theory.hpp"
 #include "asekit/aeroelastic/deck_flutter.hpp"
@@ -22,7 +22,7 @@ namespace {
 /// The structure of `structure: modal:`: diagonal modal mass and stiffness m_i omega_i^2, no
 /// damping unless `damping:` is given, or the coupled matrices (checked symmetric, M positive
 /// definite).
-void build_modal_structure(const detail::Reader& r, const AeroelasticSpec& spec,
+void build_modal_structure(const DocumentReader& r, const AeroelasticSpec& spec,
                            AeroelasticSetup& s) {
   const std::string p = "/structure/modal";
   const ModalStructureSpec& m = spec.modal;
@@ -69,7 +69,7 @@ void build_modal_structure(const detail::Reader& r, const AeroelasticSpec& spec,
   }
 }
 
-void structure_from_mode_shapes(const detail::Reader& r, const ModeShapes& modes,
+void structure_from_mode_shapes(const DocumentReader& r, const ModeShapes& modes,
                                 AeroelasticSetup& s) {
   try {
     const ModalStructure m = modal_structure_from_modes(modes);
@@ -84,7 +84,7 @@ void structure_from_mode_shapes(const detail::Reader& r, const ModeShapes& modes
 
 /// `aero: panels:` the doublet lattice of the file's panels, splined to its mode shapes at
 /// points, at the file's Mach and k list.
-GafSet build_panel_gafs(const detail::Reader& r, const AeroelasticSpec& spec,
+GafSet build_panel_gafs(const DocumentReader& r, const AeroelasticSpec& spec,
                         AeroelasticSetup& s) {
   const PanelSpec& p = spec.panel;
   DlmModel model;
@@ -110,7 +110,7 @@ GafSet build_panel_gafs(const detail::Reader& r, const AeroelasticSpec& spec,
 /// doublet-lattice method at the Mach of `/aero/mach` (the deck's MKAERO pairs at that Mach, or
 /// its k list with `k:`; every deck pair without `mach:`). With the structure from the modes
 /// file: M = diag(generalized mass), K = diag(m (2 pi f)^2).
-GafSet build_dlm_gafs(const detail::Reader& r, const AeroelasticSpec& spec, AeroelasticSetup& s) {
+GafSet build_dlm_gafs(const DocumentReader& r, const AeroelasticSpec& spec, AeroelasticSetup& s) {
   NastranAeroModel aero;
   ModeShapes modes;
   try {
@@ -161,7 +161,7 @@ void build_typical_section(const TypicalSectionSpec& t, double b, AeroelasticSet
 }
 
 /// Row outputs of modal-data and typical-section models: one coefficient per mode.
-void build_row_outputs(const detail::Reader& r, const AeroelasticSpec& spec, int n,
+void build_row_outputs(const DocumentReader& r, const AeroelasticSpec& spec, int n,
                        StructuralOutputs& out) {
   const auto row_of = [&](const OutputRowSpec& o) {
     if (static_cast<int>(o.row.size()) != n)
@@ -187,7 +187,7 @@ void build_row_outputs(const detail::Reader& r, const AeroelasticSpec& spec, int
   }
 }
 
-void apply_damping(const detail::Reader& r, const AeroelasticSpec& spec, AeroelasticSetup& s) {
+void apply_damping(const DocumentReader& r, const AeroelasticSpec& spec, AeroelasticSetup& s) {
   if (!spec.damping_kind) return;
   try {
     s.structure.set_damping(*spec.damping_kind, spec.damping_values);
@@ -197,7 +197,7 @@ void apply_damping(const detail::Reader& r, const AeroelasticSpec& spec, Aeroela
 }
 
 /// The rational fit of the GAF table, and the actuators checked against its control columns.
-void build_fit(const detail::Reader& r, const AeroelasticSpec& spec, AeroelasticSetup& s) {
+void build_fit(const DocumentReader& r, const AeroelasticSpec& spec, AeroelasticSetup& s) {
   s.fit_options = spec.fit;
   const auto& weights = spec.fit.frequency_weights;
   if (!weights.empty() && weights.size() != s.gaf.k.size())
@@ -233,7 +233,7 @@ bool is_aeroelastic_file(const std::filesystem::path& path) {
 }
 
 AeroelasticSetup build_aeroelastic_setup(const AeroelasticSpec& spec) {
-  const detail::Reader r{spec.source};
+  const DocumentReader r{spec.source};
   AeroelasticSetup s;
   s.name = spec.name;
   s.density = spec.density;

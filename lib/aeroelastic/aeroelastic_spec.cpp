@@ -2,7 +2,7 @@
 
 #include <numbers>
 
-#include "asekit/aero/detail/document_reader.hpp"
+#include "asekit/io/document_reader.hpp"
 #include "asekit/panel/lifting_surface.hpp"
 
 namespace ase {
@@ -14,7 +14,7 @@ namespace {
 /// with numerator and denominator, `state_space` with A, B, C, D. The spellings of earlier
 /// releases (lead_lag zero/pole, notch zeta_zero/zeta_pole, gain `gain`, `ss`) are errors that
 /// say how to convert, so an old file cannot silently mean something else.
-ControllerElement read_loop_element(const detail::Reader& r, const std::string& q) {
+ControllerElement read_loop_element(const DocumentReader& r, const std::string& q) {
   const Node e = r.at(q);
   if (!e.is_mapping()) e.fail_expected("a mapping {kind, parameters}");
   const std::string kind = e["kind"].text();
@@ -72,7 +72,7 @@ ControllerElement read_loop_element(const detail::Reader& r, const std::string& 
 
 /// `actuators` (a mapping surface -> {numerator, denominator}; the surfaces are checked against
 /// the GAF table by the builder) and `control_loops`.
-void read_channels(const detail::Reader& r, AeroelasticSpec& s) {
+void read_channels(const DocumentReader& r, AeroelasticSpec& s) {
   if (r.has("/actuators")) {
     const Node a = r.at("/actuators");
     if (!a.is_mapping()) a.fail_expected("a mapping surface -> {numerator, denominator}");
@@ -119,7 +119,7 @@ void read_channels(const detail::Reader& r, AeroelasticSpec& s) {
 /// `structure: modal:` {file: CSV with columns generalized_mass and radians_per_s (a Nastran
 /// modes table), or mass: [...] and frequencies: [...] (rad/s) or frequencies_hz: [...]}, or
 /// the coupled matrices.
-void read_modal_structure(const detail::Reader& r, AeroelasticSpec& s) {
+void read_modal_structure(const DocumentReader& r, AeroelasticSpec& s) {
   const std::string p = "/structure/modal";
   r.keys(p, {"unit", "mass_matrix", "stiffness_matrix", "damping_matrix", "file", "mass",
              "frequencies", "frequencies_hz"});
@@ -150,7 +150,7 @@ void read_modal_structure(const detail::Reader& r, AeroelasticSpec& s) {
 
 /// `structure: typical_section:`, with the mass from `mass` (kg/m) or `mass_ratio`
 /// mu = m / (pi rho b^2) at the file's density.
-void read_typical_section(const detail::Reader& r, AeroelasticSpec& s) {
+void read_typical_section(const DocumentReader& r, AeroelasticSpec& s) {
   const std::string p = "/structure/typical_section";
   r.keys(p, {"static_unbalance", "radius_of_gyration", "mass", "mass_ratio", "pitch_frequency",
              "pitch_frequency_hz", "plunge_frequency", "frequency_ratio"});
@@ -182,7 +182,7 @@ void read_typical_section(const detail::Reader& r, AeroelasticSpec& s) {
 /// Sensor and load outputs as rows over the modal coordinates (models without mode shapes):
 /// sensors {name, row: [phi_1..phi_n], unit}, loads {name, row: [S_1..S_n], unit}. The row
 /// lengths are checked by the builder, which knows the number of modes.
-void read_row_outputs(const detail::Reader& r, AeroelasticSpec& s) {
+void read_row_outputs(const DocumentReader& r, AeroelasticSpec& s) {
   const auto row_of = [&](const std::string& p) {
     if (r.has(p + "/y") || r.has(p + "/x"))
       r.fail(p,
@@ -212,7 +212,7 @@ void read_row_outputs(const detail::Reader& r, AeroelasticSpec& s) {
 }
 
 /// Sensors at span and chord stations and load stations of a beam structure.
-void read_station_outputs(const detail::Reader& r, AeroelasticSpec& s) {
+void read_station_outputs(const DocumentReader& r, AeroelasticSpec& s) {
   if (r.has("/outputs/sensors"))
     for (std::size_t i = 0; i < r.at("/outputs/sensors").size(); ++i) {
       const std::string p = "/outputs/sensors/" + std::to_string(i);
@@ -238,7 +238,7 @@ void read_station_outputs(const detail::Reader& r, AeroelasticSpec& s) {
     }
 }
 
-void read_damping(const detail::Reader& r, AeroelasticSpec& s) {
+void read_damping(const DocumentReader& r, AeroelasticSpec& s) {
   if (!r.has("/structure/damping")) return;
   const std::string kind = r.text("/structure/damping/kind");
   if (kind == "viscous")
@@ -252,7 +252,7 @@ void read_damping(const detail::Reader& r, AeroelasticSpec& s) {
   s.damping_values = r.numbers("/structure/damping/values");
 }
 
-void read_fit(const detail::Reader& r, FitOptions& fo) {
+void read_fit(const DocumentReader& r, FitOptions& fo) {
   if (r.has("/fit/method"))
     fo.method = r.at("/fit/method")
                     .choice<FitMethod>({{"roger", FitMethod::roger},
@@ -280,7 +280,7 @@ void read_fit(const detail::Reader& r, FitOptions& fo) {
 /// `aero: {panels: {...}, modes: {points, shapes}, mach, k}` (docs/panel.md, "Panels in YAML"):
 /// the doublet-lattice model without a deck, as ISAC's DLAT input gives it, and the modes'
 /// frequencies and generalized masses as a ModeShapes (the structure of the modes file form).
-void read_panel_model(const detail::Reader& r, PanelSpec& out) {
+void read_panel_model(const DocumentReader& r, PanelSpec& out) {
   ModeShapes& shapes = out.shapes;
   const std::string p = "/aero/panels", m = "/aero/modes";
   r.keys(p, {"reference_chord", "symmetry", "gust_x0", "surfaces", "controls"});
@@ -414,7 +414,7 @@ void read_panel_model(const detail::Reader& r, PanelSpec& out) {
 }  // namespace
 
 AeroelasticSpec read_aeroelastic_spec(const std::filesystem::path& path) {
-  const detail::Reader r{Document::load(path)};
+  const DocumentReader r{Document::load(path)};
   r.doc.require_kind("aeroelastic", "an aeroelastic model file");
   r.keys("/", {"asekit", "kind", "name", "units", "density", "structure", "aero", "fit",
                "actuators", "outputs", "control_loops"});

@@ -1,5 +1,5 @@
 // Ipopt 3.11 adapter of a TuningProblem (private to the control domain).
-#include "asekit/control/tuning_solvers_detail.hpp"
+#include "asekit/control/detail/tuning_solvers.hpp"
 
 #include <IpIpoptApplication.hpp>
 #include <IpTNLP.hpp>

@@ -1,6 +1,6 @@
 // NLopt adapter of a TuningProblem: COBYLA (constraints), BOBYQA (bounds only), and a
 // multi-start of the local method from random perturbations of the start point.
-#include "asekit/control/tuning_solvers_detail.hpp"
+#include "asekit/control/detail/tuning_solvers.hpp"
 
 #include <nlopt.h>
 

@@ -1,6 +1,6 @@
 #include "asekit/control/tuning_solvers.hpp"
 
-#include "asekit/control/tuning_solvers_detail.hpp"
+#include "asekit/control/detail/tuning_solvers.hpp"
 #include "asekit/core/cancellation.hpp"
 #include "asekit/core/error.hpp"
 #include "asekit/linalg/riccati.hpp"

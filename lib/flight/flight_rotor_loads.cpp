@@ -6,6 +6,7 @@
 #include "asekit/core/error.hpp"
 #include "asekit/flight/detail/steady_rate_rotor.hpp"
 #include "asekit/io/number_format.hpp"
+#include "asekit/rotor/rotor_file.hpp"
 
 namespace ase {
 
@@ -16,22 +17,15 @@ struct Averages {
   double thrust = 0, ct = 0, torque = 0;
 };
 
-// Period averages of the hub loads over the stations of a trimmed orbit (evenly spaced), with
-// the freestream as the gust input (orbit_output_averages() assumes no disturbance).
+// Period averages of the hub loads over the stations of a trimmed orbit, with the freestream as
+// the gust input.
 Averages orbit_averages(const NonlinearModel& model, const TrimResult& trim, const Vector& w) {
   const SignalList& out = model.outputs();
   const int ifx = find_signal(out, "hub_force_x"), ify = find_signal(out, "hub_force_y"),
             imx = find_signal(out, "hub_moment_x"), imy = find_signal(out, "hub_moment_y"),
             ilift = find_signal(out, "lift"), it = find_signal(out, "thrust"),
             ict = find_signal(out, "CT"), iq = find_signal(out, "torque");
-  const auto n = static_cast<double>(trim.orbit.size());
-  Vector sum = Vector::Zero(model.num_outputs()), y;
-  for (size_t k = 0; k < trim.orbit.size(); ++k) {
-    model.evaluate(model.period() * static_cast<double>(k) / n, trim.orbit[k], trim.u, w, nullptr,
-                   &y);
-    sum += y;
-  }
-  sum /= n;
+  const Vector sum = orbit_output_averages(model, trim, w);
   Averages a;
   // With shaft_angle = 0 the `lift` output is the total hub force along the shaft (aerodynamic
   // plus the blades' inertial shears), the companion of hub_force_x/y.

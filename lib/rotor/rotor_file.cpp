@@ -556,8 +556,10 @@ void apply_override(RotorSpec& s, const std::string& name, double v) {
                    "azimuths");
 }
 
-Vector orbit_output_averages(const RotorModel& model, const TrimResult& trim) {
-  const Vector w = Vector::Zero(model.num_disturbances());
+Vector orbit_output_averages(const NonlinearModel& model, const TrimResult& trim,
+                             const Vector& disturbance) {
+  const Vector w =
+      disturbance.size() > 0 ? disturbance : Vector(Vector::Zero(model.num_disturbances()));
   const auto n = static_cast<double>(trim.orbit.size());
   Vector sum = Vector::Zero(model.num_outputs()), y;
   for (size_t k = 0; k < trim.orbit.size(); ++k) {

@@ -63,8 +63,10 @@ struct RotorTrim {
 };
 
 /// Averages of every output of `model` over the stations of a trimmed orbit (evenly spaced over
-/// one revolution), with no disturbance.
-Vector orbit_output_averages(const RotorModel& model, const TrimResult& trim);
+/// one revolution), at the disturbance `w` (empty: none; the free-flight rotors pass the
+/// freestream as their gust input). Cost: one model evaluation per station.
+Vector orbit_output_averages(const NonlinearModel& model, const TrimResult& trim,
+                             const Vector& w = Vector());
 
 /// Trims the rotor: periodic trim of the controls to the targets, wrapped in a fixed-point
 /// iteration on the momentum inflow when InflowModel::momentum; with Pitt-Peters the inflow

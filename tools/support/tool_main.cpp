@@ -69,6 +69,14 @@ void setup_app(CLI::App& app, const std::string& example) {
              "\n\nExit status: 0 on success, 2 on bad input, 1 on a numerical failure.");
 }
 
+namespace {
+/// What require_complete() recorded during the body of run().
+std::string& incomplete_message() {
+  static std::string message;
+  return message;
+}
+}  // namespace
+
 int run(CLI::App& app, int argc, char** argv, const std::function<void()>& body) {
   // Messages name the tool, not the path it was started by (CLI11 would take argv[0] as it is).
   if (app.get_name().empty() && argc > 0)
@@ -99,6 +107,11 @@ int run(CLI::App& app, int argc, char** argv, const std::function<void()>& body)
     OutputTransaction outputs;
     body();
     outputs.commit();
+    // A run whose output records failed cases or points: the output stays, the exit is 1.
+    if (!incomplete_message().empty()) {
+      std::cerr << name << ": error: " << incomplete_message() << "\n";
+      return 1;
+    }
     return 0;
   } catch (const InputError& e) {
     std::cerr << name << ": error: " << e.what() << "\n";
@@ -138,9 +151,10 @@ CLI::Validator non_negative_number() {
 void require_complete(std::size_t failed, std::size_t total, const std::string& what,
                       const std::string& where) {
   if (failed == 0) return;
-  throw NumericalError(std::to_string(failed) +
-                       (total > 0 ? " of " + std::to_string(total) : std::string()) + " " + what +
-                       " failed (" + where + ")");
+  std::string& m = incomplete_message();
+  m += (m.empty() ? "" : "; ") + std::to_string(failed) +
+       (total > 0 ? " of " + std::to_string(total) : std::string()) + " " + what + " failed (" +
+       where + ")";
 }
 
 bool progress_enabled(bool quiet) { return !quiet && isatty(STDERR_FILENO); }

@@ -25,9 +25,9 @@ CLI::Validator positive_number();
 CLI::Validator non_negative_number();
 
 /// Called after the outputs are written: when `failed` of `total` cases or points failed (each
-/// recorded in the output), throws NumericalError "N of M WHAT failed (WHERE)" ("N WHAT failed"
-/// when total is 0, unknown), so that the
-/// tool exits 1 like a numerical failure and a script notices, while the output stays.
+/// recorded in the output), records "N of M WHAT failed (WHERE)" ("N WHAT failed" when total is
+/// 0, unknown); run() then commits the outputs as usual, prints the message as an error and
+/// exits 1, so that a script notices while the output (with its failure rows) stays.
 void require_complete(std::size_t failed, std::size_t total, const std::string& what,
                       const std::string& where);
 

@@ -12,7 +12,11 @@ void add_output_options(CLI::App& app, OutputOptions& o, const std::string& what
                  "table, csv or json (default: from the extension of -o, else the tool's "
                  "default); CSV with several tables writes FILE and FILE_STEM.TABLE.csv")
       ->check(CLI::IsMember({"table", "csv", "json"}));
-  app.add_flag("-q,--quiet", o.quiet, "no progress or summary on stderr");
+  add_quiet_option(app, o.quiet);
+}
+
+void add_quiet_option(CLI::App& app, bool& quiet) {
+  app.add_flag("-q,--quiet", quiet, "no progress or summary on stderr");
 }
 
 void add_threads_option(CLI::App& app, OutputOptions& o) {

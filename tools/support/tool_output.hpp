@@ -21,6 +21,8 @@ struct OutputOptions {
 
 /// Adds -o/--output, --format and -q/--quiet. `what` completes "-o: write ... to this file".
 void add_output_options(CLI::App& app, OutputOptions& o, const std::string& what);
+/// Adds -q/--quiet alone (tools whose -o is a model file, not a result table).
+void add_quiet_option(CLI::App& app, bool& quiet);
 /// Adds --threads.
 void add_threads_option(CLI::App& app, OutputOptions& o);
 

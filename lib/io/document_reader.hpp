@@ -1,9 +1,11 @@
 #pragma once
 /// @file
-/// Internal to the GAF, fit and aeroelastic model file readers (not a public header): access by
-/// JSON pointer to a structured file read with io/document.hpp. Every error is io's one message
-/// format "file:line:col: key '/a/b': found X, expected Y", and keys() makes a misspelled key an
-/// error.
+/// Access by JSON pointer ("/aero/strip_theory/semichord") to a file read with io/document.hpp,
+/// for readers that address many keys by path (the GAF, fit and aeroelastic model files). Every
+/// error is io's one message format "file:line:col: key '/a/b': found X, expected Y" (at the
+/// enclosing mapping when the key is absent), and keys() makes a misspelled key an error. A
+/// reader that walks the tree node by node uses Node (document.hpp) directly.
+/// Cost: each access walks the pointer from the top (O(depth x keys per level)).
 
 #include <Eigen/Dense>
 #include <algorithm>
@@ -16,11 +18,10 @@
 #include "asekit/io/document.hpp"
 #include "asekit/io/number_format.hpp"
 
-namespace ase::detail {
+namespace ase {
 
-using Matrix = Eigen::MatrixXd;
-
-struct Reader {
+struct DocumentReader {
+  using Matrix = Eigen::MatrixXd;
   Document doc;
 
   /// The node at a JSON pointer ("" or "/" = the top level); absent when a step is missing.
@@ -100,4 +101,4 @@ struct Reader {
   }
 };
 
-}  // namespace ase::detail
+}  // namespace ase
