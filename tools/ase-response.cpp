@@ -7,11 +7,11 @@
 #include "asekit/analysis/frequency_response.hpp"
 #include "asekit/analysis/time_response.hpp"
 #include "asekit/core/error.hpp"
+#include "asekit/core/sweep_range.hpp"
 #include "asekit/io/atomic_file.hpp"
 #include "asekit/io/matrix_file.hpp"
 #include "asekit/io/model_file.hpp"
 #include "asekit/io/number_format.hpp"
-#include "asekit/core/sweep_range.hpp"
 #include "support/tool_main.hpp"
 #include "support/tool_output.hpp"
 

@@ -73,7 +73,8 @@ int main(int argc, char** argv) {
       "run the study file (YAML: models, sweep, feedback, at grid) instead of one PLANT");
   tool::add_output_options(app, out, "the tables");
   tool::add_threads_option(app, out);
-  app.add_option("--jobs", out.threads, "the same as --threads")->check(ase::tool::non_negative_number());
+  app.add_option("--jobs", out.threads, "the same as --threads")
+      ->check(ase::tool::non_negative_number());
   RootLocusOptions& o = q.options;
   app.add_option("--dominant", o.dominant,
                  "dominant states listed per eigenvalue (default 3, 0 = none)")

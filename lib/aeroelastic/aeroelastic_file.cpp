@@ -3,12 +3,12 @@
 #include <cmath>
 #include <numbers>
 
-#include "asekit/io/document_reader.hpp"
 #include "asekit/aero/gaf_file.hpp"
 #include "asekit/aero/strip_theory.hpp"
 #include "asekit/aeroelastic/deck_flutter.hpp"
 #include "asekit/aeroelastic/wing_strips.hpp"
 #include "asekit/io/csv_table.hpp"
+#include "asekit/io/document_reader.hpp"
 #include "asekit/io/mode_shapes.hpp"
 #include "asekit/panel/nastran_aero_model.hpp"
 #include "asekit/panel/point_modes.hpp"
@@ -84,8 +84,7 @@ void structure_from_mode_shapes(const DocumentReader& r, const ModeShapes& modes
 
 /// `aero: panels:` the doublet lattice of the file's panels, splined to its mode shapes at
 /// points, at the file's Mach and k list.
-GafSet build_panel_gafs(const DocumentReader& r, const AeroelasticSpec& spec,
-                        AeroelasticSetup& s) {
+GafSet build_panel_gafs(const DocumentReader& r, const AeroelasticSpec& spec, AeroelasticSetup& s) {
   const PanelSpec& p = spec.panel;
   DlmModel model;
   try {
@@ -139,7 +138,8 @@ GafSet build_dlm_gafs(const DocumentReader& r, const AeroelasticSpec& spec, Aero
   } catch (const InputError& e) {
     r.fail("/aero/dlm", e.what());
   }
-  if (spec.structure_source == StructureSource::mode_shapes) structure_from_mode_shapes(r, modes, s);
+  if (spec.structure_source == StructureSource::mode_shapes)
+    structure_from_mode_shapes(r, modes, s);
   return set;
 }
 
@@ -151,9 +151,8 @@ void build_typical_section(const TypicalSectionSpec& t, double b, AeroelasticSet
   const double m = t.mass, xa = t.static_unbalance, ra = t.radius_of_gyration;
   const double Ia = m * ra * ra * b * b;
   s.structure.M = Matrix{{m, -m * xa * b}, {-m * xa * b, Ia}};
-  s.structure.K =
-      Matrix{{m * t.plunge_frequency * t.plunge_frequency, 0.0},
-             {0.0, Ia * t.pitch_frequency * t.pitch_frequency}};
+  s.structure.K = Matrix{{m * t.plunge_frequency * t.plunge_frequency, 0.0},
+                         {0.0, Ia * t.pitch_frequency * t.pitch_frequency}};
   s.structure.C = Matrix::Zero(2, 2);
   s.structure.names = {"plunge", "pitch"};
   s.structure.unit = "m";
@@ -301,8 +300,8 @@ AeroelasticSetup build_aeroelastic_setup(const AeroelasticSpec& spec) {
   build_fit(r, spec, s);
   if (spec.has_outputs) {
     try {
-      s.outputs = wing_structural_outputs(mm, bf.beam, w, spec.k, spec.sensor_points,
-                                          spec.load_stations);
+      s.outputs =
+          wing_structural_outputs(mm, bf.beam, w, spec.k, spec.sensor_points, spec.load_stations);
       s.outputs.frequency_weights = s.fit_options.frequency_weights;
     } catch (const InputError& e) {
       r.fail("/outputs", e.what());

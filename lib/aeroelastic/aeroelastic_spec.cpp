@@ -47,15 +47,17 @@ ControllerElement read_loop_element(const DocumentReader& r, const std::string& 
   const std::vector<std::string> names = element_parameter_names(k);
   const char* hint = nullptr;
   if (k == ElementKind::lead_lag && (e.has("zero") || e.has("pole")))
-    hint = "lead_lag is k (T1 s + 1) / (T2 s + 1) with T1, T2 in s; the earlier "
-           "(s/zero + 1)/(s/pole + 1) is k = 1, T1 = 1/zero, T2 = 1/pole";
+    hint =
+        "lead_lag is k (T1 s + 1) / (T2 s + 1) with T1, T2 in s; the earlier "
+        "(s/zero + 1)/(s/pole + 1) is k = 1, T1 = 1/zero, T2 = 1/pole";
   else if (k == ElementKind::notch && (e.has("zeta_zero") || e.has("zeta_pole")))
     hint = "notch takes omega (rad/s), zeta_z and zeta_p (zeta_zero and zeta_pole renamed)";
   else if (e.has("gain"))
     hint = "the gain of an element is `k` (asekit's controller vocabulary, as ase-tune writes)";
   else if (k == ElementKind::first_order && e.has("pole"))
-    hint = "first_order is k / (tau s + 1) with tau in s; the earlier pole/(s + pole) is "
-           "k = 1, tau = 1/pole";
+    hint =
+        "first_order is k / (tau s + 1) with tau in s; the earlier pole/(s + pole) is "
+        "k = 1, tau = 1/pole";
   if (hint) e.fail(hint);
   std::vector<std::string> allowed{"kind"};
   allowed.insert(allowed.end(), names.begin(), names.end());
@@ -175,8 +177,7 @@ void read_typical_section(const DocumentReader& r, AeroelasticSpec& s) {
                            : r.number(p + "/frequency_ratio") * t.pitch_frequency;
   if (!(t.pitch_frequency > 0.0) || !(t.plunge_frequency >= 0.0))
     r.fail(p, "found omega_a " + format_double(t.pitch_frequency) + ", omega_h " +
-                  format_double(t.plunge_frequency) +
-                  " rad/s; expected omega_a > 0, omega_h >= 0");
+                  format_double(t.plunge_frequency) + " rad/s; expected omega_a > 0, omega_h >= 0");
 }
 
 /// Sensor and load outputs as rows over the modal coordinates (models without mode shapes):
@@ -449,8 +450,7 @@ AeroelasticSpec read_aeroelastic_spec(const std::filesystem::path& path) {
       s.structure_source = StructureSource::mode_shapes;
     }
     if (r.has("/aero/panels")) {
-      if (r.has("/aero/dlm"))
-        r.fail("/aero/panels", "give `panels:` or `dlm:` (a deck), not both");
+      if (r.has("/aero/dlm")) r.fail("/aero/panels", "give `panels:` or `dlm:` (a deck), not both");
       s.aero_source = AeroSource::panels;
       read_panel_model(r, s.panel);
       if (!r.has("/aero/k")) r.fail("/aero/k", "the reduced frequencies k = omega c_ref / (2V)");

@@ -82,7 +82,7 @@ struct OutputRowSpec {
   std::string name;
   std::vector<double> row;  ///< one coefficient per mode
   std::string unit;
-  std::string key;          ///< JSON pointer of the entry (for messages)
+  std::string key;  ///< JSON pointer of the entry (for messages)
 };
 
 struct AeroelasticSpec {
@@ -106,10 +106,10 @@ struct AeroelasticSpec {
   AeroSource aero_source = AeroSource::strip_theory;
   std::filesystem::path gaf_file, dlm_deck, dlm_modes;  ///< resolved paths
   std::optional<double> mach;                           ///< `aero/mach`
-  std::vector<double> k;        ///< strip theory and panels (required) or a deck's k list
-                                ///< (empty: the deck's MKAERO pairs)
-  PanelSpec panel;              ///< AeroSource::panels
-  WingStripOptions strips;      ///< strip-theory settings (semichord, axis, hinge, gust, ...)
+  std::vector<double> k;    ///< strip theory and panels (required) or a deck's k list
+                            ///< (empty: the deck's MKAERO pairs)
+  PanelSpec panel;          ///< AeroSource::panels
+  WingStripOptions strips;  ///< strip-theory settings (semichord, axis, hinge, gust, ...)
 
   FitOptions fit;
   std::vector<ActuatorSpec> actuators;  ///< checked transfer functions; surfaces checked later

@@ -17,12 +17,6 @@ using namespace pybind11::literals;
 
 namespace {
 
-py::list to_list(const std::vector<std::string>& v) {
-  py::list l;
-  for (const auto& s : v) l.append(s);
-  return l;
-}
-
 // A stack of complex matrices as one (count, rows, cols) array.
 py::array_t<std::complex<double>> stack(const std::vector<ase::ComplexMatrix>& m, Eigen::Index rows,
                                         Eigen::Index cols) {

@@ -35,6 +35,8 @@ py::array_t<std::complex<double>> to_numpy(const ase::ComplexVector& v);
 /// Signals from None (default names), or a list of str, Signal or dict entries.
 ase::SignalList to_signals(const py::handle& obj, const std::string& what);
 py::list names_of(const ase::SignalList& list);
+/// A list of texts as a Python list of str.
+py::list to_list(const std::vector<std::string>& v);
 
 /// Operating point from None or a dict: number -> parameter, (number, unit) -> parameter with
 /// unit, str -> info text.

@@ -151,6 +151,12 @@ ase::SignalList to_signals(const py::handle& obj, const std::string& what) {
   return out;
 }
 
+py::list to_list(const std::vector<std::string>& v) {
+  py::list l;
+  for (const auto& s : v) l.append(s);
+  return l;
+}
+
 py::list names_of(const ase::SignalList& list) {
   py::list out;
   for (const auto& s : list) out.append(s.name);

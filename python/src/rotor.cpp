@@ -20,12 +20,6 @@ using namespace pybind11::literals;
 
 namespace {
 
-py::list to_list(const std::vector<std::string>& v) {
-  py::list l;
-  for (const auto& s : v) l.append(s);
-  return l;
-}
-
 // {name: value} (in the dict's order) as the (name, value) pairs the tools parse from
 // "name=value,..." texts.
 std::vector<std::pair<std::string, double>> named_values(const py::handle& obj,

@@ -7,6 +7,7 @@
 
 #include "asekit/analysis/gust_study.hpp"
 #include "asekit/core/error.hpp"
+#include "support/gust_plants.hpp"
 
 namespace ase {
 namespace {
@@ -68,24 +69,7 @@ TEST(GustPlant, SelectsGustInputAndExcludesStates) {
   EXPECT_THROW(extract_gust_plant(s, o), SignalError);
 }
 
-// A damped mode q'' = -k q - c q' + b0 w + b1 w' + b2 w'' with the gust velocity and its rate
-// and acceleration as disturbances `wg`, `wg_rate`, `wg_accel` (the aeroelastic plant's columns).
-StateSpace mode_with_gust_derivatives(bool velocity_output) {
-  const double k = 9.0, c = 0.6;
-  Matrix A(2, 2), B = Matrix::Zero(2, 0), G(2, 3), C(1, 2), D = Matrix::Zero(1, 0),
-                  H = Matrix::Zero(1, 3);
-  A << 0, 1, -k, -c;
-  G << 0, 0, 0, 2.0, 0.7, 0.05;
-  C << (velocity_output ? 0 : 1), (velocity_output ? 1 : 0);
-  SignalList x(2), w(3), y(1);
-  x[0].name = "q";
-  x[1].name = "qdot";
-  w[0].name = "wg";
-  w[1].name = "wg_rate";
-  w[2].name = "wg_accel";
-  y[0].name = velocity_output ? "qdot_out" : "q_out";
-  return StateSpace(A, B, G, C, D, H, x, {}, w, y);
-}
+using test::mode_with_gust_derivatives;
 
 TEST(GustPlant, FoldsGustRateAndAccelerationColumns) {
   // Before: --gust-input wg dropped wg_rate and wg_accel (their share of the response was lost),

@@ -4,6 +4,7 @@
 #include "asekit/control/gust_shaping.hpp"
 #include "asekit/control/h2_cost.hpp"
 #include "asekit/core/error.hpp"
+#include "support/gust_plants.hpp"
 
 #include <gtest/gtest.h>
 
@@ -68,25 +69,6 @@ TEST(GustShaping, DrydenVarianceOfGustAndOfFirstOrderResponse) {
   EXPECT_NEAR(variance(s, 0), integral, 1e-6 * integral);
 }
 
-// A damped mode q'' = -9 q - 0.6 q' + 2 w + 0.7 w' + 0.05 w'' with the gust's rate and
-// acceleration as disturbances, output q (exact fold) or q' (feeds through w': roll-offs).
-StateSpace mode_with_gust_derivatives(bool velocity_output) {
-  Matrix A(2, 2), B = Matrix::Zero(2, 0), G(2, 3), C(1, 2), D = Matrix::Zero(1, 0),
-                  H = Matrix::Zero(1, 3);
-  A << 0, 1, -9.0, -0.6;
-  G << 0, 0, 0, 2.0, 0.7, 0.05;
-  C << (velocity_output ? 0 : 1), (velocity_output ? 1 : 0);
-  SignalList x(2), w(3), y(1);
-  x[0].name = "q";
-  x[1].name = "qdot";
-  w[0].name = "gust";
-  w[1].name = "gust_rate";
-  w[2].name = "gust_accel";
-  y[0].name = velocity_output ? "qdot_out" : "q_out";
-  OperatingPoint op;
-  op.set("V", 60.0, "m/s");
-  return StateSpace(A, B, G, C, D, H, x, {}, w, y, op);
-}
 
 std::complex<double> transfer(const Matrix& A, const Matrix& b, const Matrix& c, double d,
                               double omega) {
@@ -103,7 +85,7 @@ TEST(GustShaping, FoldsGustDerivativesByTheRuleOfTheGustPlant) {
   // plant; now both fold the derivatives by fold_gust_derivatives, so the shaped transfer
   // function from white noise to y is the filter's times ase-gust's gust plant's.
   for (bool velocity_output : {false, true}) {
-    const StateSpace plant = mode_with_gust_derivatives(velocity_output);
+    const StateSpace plant = test::mode_with_gust_derivatives(velocity_output, "gust");
     GustShaping g;
     g.turbulence.kind = SpectrumKind::dryden;
     g.turbulence.scale_length = 300.0;
