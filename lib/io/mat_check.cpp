@@ -147,6 +147,19 @@ class Checker {
                    std::to_string(count) + " entries of " + std::to_string(size) + " bytes");
   }
 
+  // `count` matrices one after another from `pos` (the elements of a cell array, the field
+  // values of a struct array), each checked as a matrix of its own; `what` names the kind.
+  void nested_matrices(std::int64_t pos, std::int64_t end, std::int64_t count,
+                       const std::string& what, int depth) {
+    for (std::int64_t i = 0; i < count; ++i) {
+      const std::string w = what + " " + std::to_string(i + 1);
+      const Tag c = tag(pos, end, w);
+      if (c.type != miMATRIX) fail(pos, w + " is not a matrix");
+      matrix(c, depth + 1, w);
+      pos = c.next;
+    }
+  }
+
   void matrix(const Tag& m, int depth, const std::string& what) {
     if (depth > max_depth) fail(m.data, what + ": nested deeper than " + std::to_string(max_depth));
     const std::int64_t end = m.data + m.bytes;
@@ -190,13 +203,7 @@ class Checker {
     std::int64_t pos = name.next;
     switch (cls) {
       case mxCELL:
-        for (std::int64_t i = 0; i < numel; ++i) {
-          const Tag c = tag(pos, end, at + ": cell " + std::to_string(i + 1));
-          if (c.type != miMATRIX)
-            fail(pos, at + ": cell " + std::to_string(i + 1) + " is not a matrix");
-          matrix(c, depth + 1, at + ": cell " + std::to_string(i + 1));
-          pos = c.next;
-        }
+        nested_matrices(pos, end, numel, at + ": cell", depth);
         return;
       case mxSTRUCT: {
         const Tag len = tag(pos, end, at + ": field-name length");
@@ -219,13 +226,7 @@ class Checker {
         pos = names.next;
         const std::int64_t count =
             nfields == 0 ? 0 : (numel > INT64_MAX / nfields ? INT64_MAX : numel * nfields);
-        for (std::int64_t i = 0; i < count; ++i) {
-          const Tag c = tag(pos, end, at + ": field value " + std::to_string(i + 1));
-          if (c.type != miMATRIX)
-            fail(pos, at + ": field value " + std::to_string(i + 1) + " is not a matrix");
-          matrix(c, depth + 1, at + ": field value " + std::to_string(i + 1));
-          pos = c.next;
-        }
+        nested_matrices(pos, end, count, at + ": field value", depth);
         return;
       }
       case mxOBJECT:
