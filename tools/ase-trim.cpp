@@ -45,7 +45,7 @@ int main(int argc, char** argv) {
       tool::write_output(
           out, free_flight_trim_report(ff, model, t, derivatives && t.converged ? &d : nullptr),
           OutputFormat::text);
-      if (!t.converged) throw NumericalError(t.message);
+      if (!t.converged) tool::fail_keeping_outputs(t.message);
       return;
     }
     RotorSpec spec = read_rotor_spec(model_path);
@@ -55,6 +55,6 @@ int main(int argc, char** argv) {
       for (const auto& w : airfoil_coverage_warnings(rt))
         std::cerr << "ase-trim: warning: " << w << "\n";
     tool::write_output(out, trim_report(spec, rt, harmonics_count), OutputFormat::text);
-    if (!rt.trim.converged) throw NumericalError(rt.trim.message);
+    if (!rt.trim.converged) tool::fail_keeping_outputs(rt.trim.message);
   });
 }

@@ -75,13 +75,13 @@ int main(int argc, char** argv) {
     std::ostringstream out;
     if (!lqg.empty()) {
       ase::write_lqg_element(out, ase::read_state_space(lqg), lqg, split(ys), split(us),
-                                      numbers(qs, "--q"), numbers(rs, "--r"), numbers(qns, "--qn"),
-                                      numbers(rns, "--rn"));
+                             numbers(qs, "--q"), numbers(rs, "--r"), numbers(qns, "--qn"),
+                             numbers(rns, "--rn"));
       return emit(o.output, out.str());
     }
     if (!lqr.empty()) {
-      const Eigen::MatrixXd K = ase::lqr_design(ase::read_state_space(lqr),
-                                                         numbers(qs, "--q"), numbers(rs, "--r"));
+      const Eigen::MatrixXd K =
+          ase::lqr_design(ase::read_state_space(lqr), numbers(qs, "--q"), numbers(rs, "--r"));
       out << "# LQR gain u = K x (inputs x states of " << lqr << ")\nparameters:\n  K: [";
       for (Eigen::Index i = 0; i < K.rows(); ++i) {
         out << (i ? ", [" : "[");
@@ -93,8 +93,8 @@ int main(int argc, char** argv) {
       return emit(o.output, out.str());
     }
     if (file.empty()) throw ase::InputError("give a tuning file or --lqr/--lqg PLANT");
-    const auto study = ase::build_tuning_study(ase::read_tuning_spec(file),
-                                                        ase::open_relinearizable);
+    const auto study =
+        ase::build_tuning_study(ase::read_tuning_spec(file), ase::open_relinearizable);
     auto opts = study.solver;
     if (ase::tool::progress_enabled(o.quiet))
       opts.progress = [](int it, double f) {
@@ -115,14 +115,14 @@ int main(int argc, char** argv) {
     ase::write_tuning_files(study, r);
     ase::tool::write_output(o, ase::tuning_report(study, &r), ase::OutputFormat::text);
     if (r.infeasible)
-      throw ase::NumericalError("tuning " + r.status +
-                                "; relax the constraint or change the controller structure");
-    if (!r.success)
-      throw ase::NumericalError("optimizer failed: " + r.status + "; best point (objective " +
-                                ase::format_double(r.objective) + ") written with its status" +
-                                (r.violated_constraint.empty()
-                                     ? std::string()
-                                     : "; constraint '" + r.violated_constraint + "' is " +
-                                           ase::format_double(r.violation) + " > 0 there"));
+      ase::tool::fail_keeping_outputs("tuning " + r.status +
+                                      "; relax the constraint or change the controller structure");
+    else if (!r.success)
+      ase::tool::fail_keeping_outputs(
+          "optimizer failed: " + r.status + "; best point (objective " +
+          ase::format_double(r.objective) + ") written with its status" +
+          (r.violated_constraint.empty() ? std::string()
+                                         : "; constraint '" + r.violated_constraint + "' is " +
+                                               ase::format_double(r.violation) + " > 0 there"));
   });
 }

@@ -70,7 +70,7 @@ void setup_app(CLI::App& app, const std::string& example) {
 }
 
 namespace {
-/// What require_complete() recorded during the body of run().
+/// What fail_keeping_outputs() recorded during the body of run().
 std::string& incomplete_message() {
   static std::string message;
   return message;
@@ -107,7 +107,7 @@ int run(CLI::App& app, int argc, char** argv, const std::function<void()>& body)
     OutputTransaction outputs;
     body();
     outputs.commit();
-    // A run whose output records failed cases or points: the output stays, the exit is 1.
+    // A run whose outputs record its failure (fail_keeping_outputs): they stay, the exit is 1.
     if (!incomplete_message().empty()) {
       std::cerr << name << ": error: " << incomplete_message() << "\n";
       return 1;
@@ -148,13 +148,17 @@ CLI::Validator non_negative_number() {
   return number_check([](double v) { return v >= 0.0; }, "a number >= 0", "NONNEGATIVE");
 }
 
+void fail_keeping_outputs(const std::string& message) {
+  std::string& m = incomplete_message();
+  m += (m.empty() ? "" : "; ") + message;
+}
+
 void require_complete(std::size_t failed, std::size_t total, const std::string& what,
                       const std::string& where) {
   if (failed == 0) return;
-  std::string& m = incomplete_message();
-  m += (m.empty() ? "" : "; ") + std::to_string(failed) +
-       (total > 0 ? " of " + std::to_string(total) : std::string()) + " " + what + " failed (" +
-       where + ")";
+  fail_keeping_outputs(std::to_string(failed) +
+                       (total > 0 ? " of " + std::to_string(total) : std::string()) + " " + what +
+                       " failed (" + where + ")");
 }
 
 bool progress_enabled(bool quiet) { return !quiet && isatty(STDERR_FILENO); }

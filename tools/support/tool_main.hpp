@@ -24,10 +24,15 @@ int run(CLI::App& app, int argc, char** argv, const std::function<void()>& body)
 CLI::Validator positive_number();
 CLI::Validator non_negative_number();
 
-/// Called after the outputs are written: when `failed` of `total` cases or points failed (each
-/// recorded in the output), records "N of M WHAT failed (WHERE)" ("N WHAT failed" when total is
-/// 0, unknown); run() then commits the outputs as usual, prints the message as an error and
-/// exits 1, so that a script notices while the output (with its failure rows) stays.
+/// Called after the outputs are written, for a run whose outputs record its own failure (a
+/// tuning that stopped at its best point, a trim that did not converge, with its residuals):
+/// records `message`; run() then commits the outputs as usual (the output transaction would
+/// otherwise remove them), prints the message as an error and exits 1, so that a script notices
+/// while the outputs stay. Several calls join their messages with "; ".
+void fail_keeping_outputs(const std::string& message);
+
+/// fail_keeping_outputs("N of M WHAT failed (WHERE)") when `failed` of `total` cases or points
+/// failed, each recorded in the output ("N WHAT failed" when total is 0, unknown).
 void require_complete(std::size_t failed, std::size_t total, const std::string& what,
                       const std::string& where);
 
